@@ -35,6 +35,7 @@
 
 pub mod creep;
 pub mod error;
+pub mod exact;
 pub mod hertz;
 pub mod kalker;
 pub mod literature;

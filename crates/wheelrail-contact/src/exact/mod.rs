@@ -1,0 +1,20 @@
+//! Kalker's exact theory of the elastic half-space: a boundary-element
+//! solver for the normal and tangential contact problems (Kalker 1990,
+//! *Three-Dimensional Elastic Bodies in Rolling Contact*, ch. 5; the modern
+//! program of the same theory is CONTACT, Vollebregt & Kalker).
+//!
+//! | module | holds |
+//! |---|---|
+//! | [`grid`] | the rectangular grid of elements over the potential contact area |
+//! | [`influence`] | half-space influence coefficients (Boussinesq–Cerruti / Love) and their products, FFT or direct |
+//! | [`gap`] | undeformed gap functions: Hertz quadratic, the thesis' Example #2 body, sampled gaps |
+//! | [`normal`] | the normal problem: pressure ≥ 0, no penetration, given load or approach |
+//! | [`tangential`] | the tangential problem: steady rolling and transient shift with Coulomb friction |
+//! | [`model`] | `exact` as a [`crate::creep::CreepModel`] |
+
+pub mod gap;
+pub mod grid;
+pub mod influence;
+pub mod model;
+pub mod normal;
+pub mod tangential;
