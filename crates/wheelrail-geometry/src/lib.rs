@@ -16,6 +16,7 @@
 //! | `envelope` | the rail's upper envelope on a uniform grid (private) |
 //! | `curve` | profiles sampled once and evaluated by Hermite interpolation (private) |
 //! | [`fit`] | [`Fit`]: flangeway clearance; the check that the wheelset fits the track |
+//! | [`gap`] | [`GapSurface`]: the undeformed wheel/rail gap on a planar contact reference, for the exact solver |
 //! | [`search`] | [`ContactSolver`]: the contact search at one shift, [`ContactRow`], [`ContactPoint`] |
 //! | [`table`] | [`contact_table`]: rows over shifts, `x_f`, [`Jump`]s |
 //! | [`conicity`] | equivalent conicity by harmonic linearisation |
@@ -53,6 +54,7 @@ mod curve;
 mod envelope;
 pub mod error;
 pub mod fit;
+pub mod gap;
 mod numeric;
 pub mod search;
 pub mod side;
@@ -63,6 +65,7 @@ pub mod wheelset;
 pub use conicity::equivalent_conicity;
 pub use error::{GeometryError, Misfit};
 pub use fit::Fit;
+pub use gap::{gap_surfaces, gap_surfaces_for_row, GapOptions, GapSurface};
 pub use search::{ContactPoint, ContactRow, ContactSolver, Placement, RollSource, RootRule, SearchOptions};
 pub use side::Side;
 pub use table::{conicity_with_jumps, contact_table, table_shifts, ContactTable, Jump, TableOptions};

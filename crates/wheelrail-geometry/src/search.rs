@@ -506,11 +506,13 @@ impl ContactSolver {
         vec![0.0; n]
     }
 
-    fn wheel(&self, side: Side) -> &PlacedWheel {
+    /// The placed wheel of one side (also read by [`crate::gap`]).
+    pub(crate) fn wheel(&self, side: Side) -> &PlacedWheel {
         &self.wheels[side as usize]
     }
 
-    fn rail(&self, side: Side) -> &PlacedRail {
+    /// The placed rail of one side (also read by [`crate::gap`]).
+    pub(crate) fn rail(&self, side: Side) -> &PlacedRail {
         &self.rails[side as usize]
     }
 
