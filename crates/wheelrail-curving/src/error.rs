@@ -1,0 +1,102 @@
+//! Typed errors of the curving solver, carrying the offending numbers.
+
+use wheelrail_contact::{CreepError, HertzError};
+use wheelrail_geometry::{GeometryError, Side};
+
+/// Why a curving computation failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CurvingError {
+    /// Newton's method did not meet both tolerances within the iteration
+    /// limit (or stalled): the last iterate, its residuals and the equation
+    /// with the largest scaled residual.
+    #[error(
+        "Newton did not converge after {iterations} iterations: worst equation {worst_equation} \
+         (scaled residual {worst_residual:e}); last iterate {iterate:?}, residuals {residuals:?}"
+    )]
+    NotConverged {
+        /// the last iterate, in the unknowns of its regime ([`crate::Regime`]), SI
+        iterate: [f64; 5],
+        /// the five residuals at that iterate (N and N·m)
+        residuals: [f64; 5],
+        /// the largest residual scaled by the axle load (and the semi-gauge for moments) [-]
+        worst_residual: f64,
+        /// name of the equation with the largest scaled residual
+        worst_equation: &'static str,
+        /// iterations done
+        iterations: usize,
+    },
+    /// The iteration produced a non-finite number.
+    #[error("non-finite value in {what} at iterate {iterate:?}")]
+    NonFinite {
+        /// which quantity
+        what: &'static str,
+        /// the iterate at which it appeared (SI)
+        iterate: [f64; 5],
+    },
+    /// The equilibrium needs a tensile contact force: the wheel lifts off
+    /// (the wheelset tips over).
+    #[error("the {wheel} wheel lifts: normal force {n} N < 0")]
+    WheelLift {
+        /// the unloaded wheel
+        wheel: Side,
+        /// its normal force \[N\]
+        n: f64,
+    },
+    /// The regimes bounced between branches without settling.
+    #[error("no regime found after {visits} regime changes (last shift {shift} m)")]
+    RegimeCycle {
+        /// regime changes tried
+        visits: usize,
+        /// the last lateral shift \[m\]
+        shift: f64,
+    },
+    /// The lateral shift left the range of the contact table.
+    #[error("lateral shift {shift} m outside the contact table [{min}, {max}] m")]
+    OutOfTable {
+        /// the requested shift \[m\]
+        shift: f64,
+        /// smallest shift of the table \[m\]
+        min: f64,
+        /// largest shift of the table \[m\]
+        max: f64,
+    },
+    /// A Hertz contact could not be solved at a table row (e.g. conformal
+    /// contact with `B ≤ 0`).
+    #[error("no Hertz ellipse for the {side} contact at shift {shift} m: {source}")]
+    Hertz {
+        /// the wheel
+        side: Side,
+        /// the table shift \[m\]
+        shift: f64,
+        /// the cause
+        source: HertzError,
+    },
+    /// The creep model failed.
+    #[error("creep model: {0}")]
+    Creep(#[from] CreepError),
+    /// The contact geometry failed.
+    #[error("contact geometry: {0}")]
+    Geometry(#[from] GeometryError),
+    /// An input is out of range.
+    #[error("invalid input {field} = {value}: {reason}")]
+    InvalidInput {
+        /// the field (case-file key where there is one)
+        field: &'static str,
+        /// its value
+        value: f64,
+        /// why it is rejected
+        reason: &'static str,
+    },
+    /// No Hertz ellipse is known near this shift (the Hertz problem failed
+    /// at a table row, e.g. conformal contact with `B ≤ 0`).
+    #[error("no Hertz ellipse for the {side} contact near shift {shift} m")]
+    NoEllipse {
+        /// the wheel
+        side: Side,
+        /// the shift \[m\]
+        shift: f64,
+    },
+    /// The table has no contact rows to build the curving geometry from.
+    #[error("the contact table has fewer than 2 rows")]
+    EmptyTable,
+}

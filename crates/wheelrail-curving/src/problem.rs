@@ -1,0 +1,76 @@
+//! The problem definition: geometry, load, friction, creep model, options.
+
+use crate::geometry::CurvingGeometry;
+use crate::operating::WheelsetLoad;
+use serde::Serialize;
+use wheelrail_contact::creep::CreepModel;
+
+/// Options of Newton's method (Moas 1987 §5.1–5.3 and beyond).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct NewtonOptions {
+    /// δ: convergence when ‖dz‖∞ of the **scaled** unknowns is below this
+    /// (Moas eq 5.8; scales in [`crate::equations::Scales`]) [-] (1e-9)
+    pub step_tolerance: f64,
+    /// and every scaled residual (forces / W, moments / (W a)) is below this [-] (1e-9)
+    pub residual_tolerance: f64,
+    /// c: relative forward-difference step `ε = c |z_j|`, floored at `c`
+    /// for `z_j = 0` (scaled unknowns are of order 1; Moas eqs 5.9–5.10) [-] (1e-4)
+    pub jacobian_step: f64,
+    /// most Newton iterations per regime attempt (50)
+    pub max_iterations: usize,
+    /// backtracking line search on the residual norm (halving the step up
+    /// to 30 times while ‖F‖₂ does not decrease) (true)
+    pub line_search: bool,
+    /// largest Newton step of the lateral shift \[m\] (0.5 mm): a damped step
+    /// so that an iterate does not fly across several branches
+    pub max_shift_step: f64,
+}
+
+impl Default for NewtonOptions {
+    fn default() -> Self {
+        NewtonOptions {
+            step_tolerance: 1e-9,
+            residual_tolerance: 1e-9,
+            jacobian_step: 1e-4,
+            max_iterations: 50,
+            line_search: true,
+            max_shift_step: 0.5e-3,
+        }
+    }
+}
+
+/// Switches of terms of the equations, for the closed-form tests (all on by default).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Terms {
+    /// the spin creepage φ (eq 5.11b); off: φ = 0 at every contact
+    pub spin_creepage: bool,
+    /// the lateral resultant of the normal forces, `−Σ N sin(φ ± δ)`, in the
+    /// lateral equation (the gravitational stiffness); off: dropped there only
+    pub gravitational_stiffness: bool,
+}
+
+impl Default for Terms {
+    fn default() -> Self {
+        Terms {
+            spin_creepage: true,
+            gravitational_stiffness: true,
+        }
+    }
+}
+
+/// Everything that does not change along a sweep.
+#[derive(Clone, Copy, Debug)]
+pub struct CurvingProblem<'a> {
+    /// the contact geometry (branches, jumps, Hertz ellipses)
+    pub geometry: &'a CurvingGeometry,
+    /// the wheelset load
+    pub load: WheelsetLoad,
+    /// μ [-]: Coulomb friction coefficient at every contact
+    pub friction: f64,
+    /// the creep-force model (`Heuristic` is the thesis' choice)
+    pub model: &'a dyn CreepModel,
+    /// Newton options
+    pub newton: NewtonOptions,
+    /// term switches
+    pub terms: Terms,
+}
