@@ -98,3 +98,21 @@ pub fn kalker_asymptote_small_b_over_a(g: f64, nu: f64) -> [f64; 3] {
     let c23 = 2.0 * PI / (3.0 * g.powf(1.5) * ((1.0 - nu) * lam - 2.0 + 4.0 * nu)); // Kalker 1990, Table E.3, g = b/a → 0
     [c11, c22, c23]
 }
+
+// ---------------------------------------------------------------------------
+// Moas 1987, §4.5, Example #2 (non-Hertzian normal contact), for the exact
+// theory (`exact::gap::moas_example2`). The thesis' lateral coordinate z is
+// our y (same sign). Lengths in m (1 in = 0.0254 m), force in N
+// (`wheelrail_core::units::LBF`).
+// ---------------------------------------------------------------------------
+
+/// R1 \[m\]: body 1's radius in the rolling direction, 16.5 in (Moas 1987, §4.5).
+pub const MOAS_EX2_R1: f64 = 16.5 * 0.0254; // Moas 1987, §4.5: R1 = 16.5 in
+/// R'1 \[m\] for y < 0 (thesis z < 0): ∞, flat (Moas 1987, §4.5).
+pub const MOAS_EX2_R1P_NEGATIVE_Y: f64 = f64::INFINITY; // Moas 1987, §4.5: R'1 = ∞, z < 0
+/// R'1 \[m\] for y > 0 (thesis z > 0): 14 in (Moas 1987, §4.5).
+pub const MOAS_EX2_R1P_POSITIVE_Y: f64 = 14.0 * 0.0254; // Moas 1987, §4.5: R'1 = 14.0 in, z > 0
+/// R'2 \[m\]: body 2 (cylinder, R2 = ∞) lateral radius, 10 in (Moas 1987, §4.5).
+pub const MOAS_EX2_R2P: f64 = 10.0 * 0.0254; // Moas 1987, §4.5: R'2 = 10.0 in
+/// P \[N\]: the normal load, 3500 lbf (Moas 1987, §4.5).
+pub const MOAS_EX2_LOAD: f64 = 3500.0 * wheelrail_core::units::LBF; // Moas 1987, §4.5: P = 3500 lbf

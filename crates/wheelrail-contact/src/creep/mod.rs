@@ -188,6 +188,9 @@ impl EllipticPatch {
 pub enum ContactPatch {
     /// A Hertzian ellipse.
     Ellipse(EllipticPatch),
+    /// A non-Hertzian patch: the undeformed gap sampled on a grid (only the
+    /// exact theory, [`crate::exact::model`], can use it).
+    Gap(crate::exact::model::GapPatch),
 }
 
 impl ContactPatch {
@@ -195,6 +198,7 @@ impl ContactPatch {
     pub fn normal_load(&self) -> f64 {
         match self {
             ContactPatch::Ellipse(e) => e.normal_load,
+            ContactPatch::Gap(g) => g.normal_load,
         }
     }
 }
@@ -243,6 +247,9 @@ impl CreepInput {
                 phi: c.phi,
             });
         }
+        if let ContactPatch::Gap(g) = &self.patch {
+            g.validate()?;
+        }
         Ok(())
     }
 
@@ -250,8 +257,7 @@ impl CreepInput {
     pub fn ellipse_for(&self, model: &'static str) -> Result<&EllipticPatch, CreepError> {
         match &self.patch {
             ContactPatch::Ellipse(e) => Ok(e),
-            #[allow(unreachable_patterns)]
-            _ => Err(CreepError::UnsupportedPatch { model }),
+            ContactPatch::Gap(_) => Err(CreepError::UnsupportedPatch { model }),
         }
     }
 }

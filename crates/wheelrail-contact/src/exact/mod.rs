@@ -5,6 +5,7 @@
 //!
 //! | module | holds |
 //! |---|---|
+//! | [`error`] | typed errors [`ExactError`] |
 //! | [`grid`] | the rectangular grid of elements over the potential contact area |
 //! | [`influence`] | half-space influence coefficients (Boussinesq–Cerruti / Love) and their products, FFT or direct |
 //! | [`gap`] | undeformed gap functions: Hertz quadratic, the thesis' Example #2 body, sampled gaps |
@@ -12,9 +13,15 @@
 //! | [`tangential`] | the tangential problem: steady rolling and transient shift with Coulomb friction |
 //! | [`model`] | `exact` as a [`crate::creep::CreepModel`] |
 
+pub mod error;
 pub mod gap;
 pub mod grid;
 pub mod influence;
 pub mod model;
 pub mod normal;
 pub mod tangential;
+
+pub use error::ExactError;
+pub use grid::Grid;
+pub use influence::{Component, HalfSpace, Influence, Product};
+pub use normal::{solve_normal, NormalOptions, NormalSolution, NormalTarget};

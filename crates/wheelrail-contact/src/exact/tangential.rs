@@ -1,1 +1,986 @@
-//! (being written)
+//! The tangential contact problem of the exact theory: Coulomb friction on
+//! a given contact area and pressure, for **steady rolling** and for the
+//! **transient shift** of bodies at rest (Kalker 1990, ch. 5; Johnson 1985
+//! §7.1 for the shift, §8.2 for rolling).
+//!
+//! # Unknowns and the friction law
+//!
+//! The traction `t = (tx, ty)` \[Pa\] on the wheel is piecewise constant on
+//! the elements of the [`Grid`]; it vanishes outside the contact area
+//! (elements with pressure p ≤ 0, the *exterior*). On each contact element
+//! `k` with the traction bound `g_k = μ p_k` Coulomb's law reads
+//!
+//! ```text
+//! |t_k| ≤ g_k;    |t_k| < g_k ⇒ s_k = 0;    s_k ≠ 0 ⇒ t_k = −g_k s_k/|s_k|       (T1)
+//! ```
+//!
+//! with `s_k` the slip of the wheel over the rail at the element centre.
+//! The normal ↔ tangential coupling is dropped (quasi-identical materials,
+//! Kalker's difference parameter K = 0; [`super::influence`]): the
+//! pressure is the normal solution's and does not change.
+//!
+//! # Steady rolling: the slip
+//!
+//! In the contact frame the material of both bodies flows through the patch
+//! from the leading edge x = +a toward −x at the rolling speed V. Let
+//! `u(x, y) = u_wheel − u_rail` be the tangential displacement difference
+//! caused by the traction on the wheel (`u = A t`, [`Influence::tangential`]).
+//! A material particle at (x, y) has the slip velocity of the rigid motion,
+//! `V w = V (ξ − φ y, η + φ x)` (docs/conventions.md, Kalker's creepages:
+//! the wheel's material relative to the rail's), plus the rate of change of
+//! its elastic displacement difference, `Du/Dt = ∂u/∂t − V ∂u/∂x = −V ∂u/∂x`
+//! in steady state. So the slip per unit rolling speed is
+//!
+//! ```text
+//! s = w − ∂u/∂x                                                                (T2)
+//! ```
+//!
+//! (Kalker 1990 ch. 5; the same law as FASTSIM's, [`crate::creep::fastsim`]
+//! eq. F1). It is discretised upwind, as Kalker's time-stepping form with
+//! the step `VΔt = dx`: a particle at element (i, j) came from element
+//! (i + 1, j) one step before, so
+//!
+//! ```text
+//! s_(i,j) = w_(i,j) + (u_(i,j) − u_(i+1,j)) / dx                               (T3)
+//! ```
+//!
+//! (Kalker's `ξ + (u(x) − u(x + dx))/dx`: with `u = A t` this is the block
+//! Toeplitz operator `L` with coefficients `D(di, dj) = (A(di, dj) −
+//! A(di + 1, dj))/dx` \[1/Pa\], non-symmetric). The leading column
+//! i = nx − 1 needs u outside the grid, so contact there is refused
+//! ([`ExactError::ContactAtGridEdge`]); the normal solver refuses it too.
+//! Check of the sign: in full stick s = 0, so ∂u/∂x = w, and with the
+//! traction free at the leading edge u grows toward the trailing edge as
+//! −w (a − x) (for a local compliance u = L t, FASTSIM's, exactly
+//! t = −w (a − x)/L); u = A t with A positive definite makes t point like u,
+//! against w: the force on the wheel opposes the wheel's slip (tested
+//! against Kalker's linear theory, Fx = −c²GC11 ξ).
+//!
+//! # Transient shift (Cattaneo, Mindlin)
+//!
+//! Bodies pressed together at rest and then shifted rigidly by
+//! `(sx, sy)` \[m\] and turned by θ \[rad\] about the normal (the wheel relative
+//! to the rail) from an unloaded tangential state (u_previous = 0): the slip
+//! distance \[m\] is
+//!
+//! ```text
+//! s = (sx − θ y, sy + θ x) + u − u_previous,      u_previous = 0               (T4)
+//! ```
+//!
+//! with `L = A` (symmetric positive definite).
+//!
+//! # Solver: semi-smooth Newton on the projection form
+//!
+//! (T1) is equivalent, for any ρ > 0, to the fixed point of the projection
+//! onto the disc of radius g (Alart & Curnier 1991):
+//!
+//! ```text
+//! F_k(t) = t_k − P_{g_k}(t_k − ρ s_k(t)) = 0,    P_g(z) = z min(1, g/|z|)      (T5)
+//! ```
+//!
+//! with ρ = 1/L_self \[Pa\] (the mean of the two diagonal self-coefficients of
+//! L), so that `F` is the update of one projected Jacobi step and has the
+//! units of a traction. Newton's method with the generalised Jacobian of
+//! (T5): with `z = t − ρ s`, an element with |z| ≤ g (stick) has the row
+//! `ρ (L dt)_k`, an element with |z| > g (slip) the row
+//! `dt_k − Π_k (dt_k − ρ (L dt)_k)`, `Π_k = (g/|z|)(I − ẑ ẑᵀ)`. The linear
+//! system `J d = −F` is solved matrix-free by restarted GMRES (products of
+//! L by the FFT of [`Influence`]), right-preconditioned by the same
+//! Jacobian with L replaced by its local part: the 2×2 self block and, for
+//! rolling, the couplings to the upstream elements (i + 1 … i + m, j) of
+//! the same strip, which is a block-triangular march from the leading edge
+//! (a Gauss–Seidel sweep in the rolling direction, as Kalker's and
+//! Vollebregt's solvers do), O(n). The default takes the direct upstream
+//! neighbour only (m = 1: at 64 × 64, 122 GMRES iterations against 262 for
+//! m = 4 and 412 for the 2×2 blocks alone). The inner tolerance follows
+//! Eisenstat & Walker (1996); a backtracking line search on ‖F‖₂ safeguards
+//! each step. **Nested iteration**: Newton starts from the solution on the
+//! grid coarsened by 2 (pressure averaged over 2 × 2 children, tolerance
+//! 1e-4, recursively while both counts are even and ≥ 32), interpolated
+//! bilinearly from the coarse contact elements; this halves the fine-grid
+//! Newton steps (128 × 128: 6 instead of 17).
+//!
+//! **Convergence criterion**: `max_k |F_k| / τ_scale ≤ tolerance`, i.e.
+//! the friction-law residual, which is also the size of the next projected
+//! Jacobi update ‖Δt‖∞, relative to the traction scale
+//! `τ_scale = min(μ p_max, ρ max_k |w_k|)`: the largest traction bound, or,
+//! for creepages so small that the traction stays far below it, the
+//! traction of one Jacobi step from rest (so that the linear regime is
+//! solved to the same relative accuracy). The
+//! solution reports the Newton iterations, the GMRES iterations and the
+//! final residual; failure to converge is [`ExactError::NotConverged`] with
+//! the last residual.
+//!
+//! # References
+//!
+//! - J.J. Kalker, *Three-Dimensional Elastic Bodies in Rolling Contact*,
+//!   Kluwer 1990, §§5.1–5.3 (discretisation of steady rolling and shift).
+//! - K.L. Johnson, *Contact Mechanics*, CUP 1985, §7.1 (Cattaneo–Mindlin),
+//!   §8.2 (Carter).
+//! - P. Alart, A. Curnier, A mixed formulation for frictional contact
+//!   problems prone to Newton like solution methods, Comput. Methods Appl.
+//!   Mech. Engrg. 92 (1991) 353–375.
+//! - Y. Saad, M.H. Schultz, GMRES, SIAM J. Sci. Stat. Comput. 7 (1986)
+//!   856–869.
+//! - S.C. Eisenstat, H.F. Walker, Choosing the forcing terms in an inexact
+//!   Newton method, SIAM J. Sci. Comput. 17 (1996) 16–32.
+//! - E.A.H. Vollebregt, *User guide for CONTACT* (Vtech CMCC report 20-01)
+//!   and the papers cited there (ConvexGS, SteadyGS), read for the
+//!   discretisation.
+
+use super::error::ExactError;
+use super::grid::Grid;
+use super::influence::{Component, Influence};
+use crate::creep::Creepage;
+
+/// Options of the tangential solver.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TangentialOptions {
+    /// tolerance of max_k |F_k| / τ_scale (module docs) [-]
+    pub tolerance: f64,
+    /// maximum number of Newton iterations
+    pub max_newton: usize,
+    /// maximum number of GMRES iterations per Newton step
+    pub max_linear: usize,
+    /// GMRES restart length
+    pub restart: usize,
+    /// upstream elements of the same strip in the preconditioner (rolling; 0 = block Jacobi)
+    pub band: usize,
+    /// start from the solution on the grid coarsened by 2 (recursively,
+    /// while both counts are even and ≥ 32): nested iteration (module docs)
+    pub nested: bool,
+}
+
+impl Default for TangentialOptions {
+    fn default() -> Self {
+        TangentialOptions {
+            tolerance: 1e-8,
+            max_newton: 60,
+            max_linear: 400,
+            restart: 150,
+            band: 1,
+            nested: true,
+        }
+    }
+}
+
+impl TangentialOptions {
+    fn validate(&self) -> Result<(), ExactError> {
+        let bad = |name, value: f64, expected| Err(ExactError::InvalidOption { name, value, expected });
+        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
+            return bad("tolerance", self.tolerance, "0 < tolerance < 1");
+        }
+        if self.max_newton == 0 {
+            return bad("max_newton", 0.0, "≥ 1");
+        }
+        if self.max_linear == 0 {
+            return bad("max_linear", 0.0, "≥ 1");
+        }
+        if self.restart == 0 {
+            return bad("restart", 0.0, "≥ 1");
+        }
+        Ok(())
+    }
+}
+
+/// A rigid tangential shift of the wheel relative to the rail from the
+/// unloaded state (module docs, T4).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RigidShift {
+    /// shift along x \[m\]
+    pub sx: f64,
+    /// shift along y \[m\]
+    pub sy: f64,
+    /// rotation about the normal z \[rad\]
+    pub rotation: f64,
+}
+
+/// State of one element of the tangential solution.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ElementState {
+    /// outside the contact area (p ≤ 0): no traction
+    Exterior,
+    /// adhesion: |t| ≤ μp and no slip
+    Stick,
+    /// slip: t = −μp s/|s|
+    Slip,
+}
+
+/// Which tangential problem (module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Kind {
+    /// steady rolling, slip per rolling speed [-] (T3)
+    Rolling,
+    /// transient shift from rest, slip distance \[m\] (T4)
+    Shift,
+}
+
+/// The solution of the tangential problem. Fields are per element of the
+/// grid (flat index k = i + nx j).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TangentialSolution {
+    /// tx \[Pa\]: traction on the wheel along x
+    pub tx: Vec<f64>,
+    /// ty \[Pa\]: traction on the wheel along y
+    pub ty: Vec<f64>,
+    /// slip of the wheel over the rail along x: per rolling speed [-] for
+    /// rolling, a distance \[m\] for a shift; 0 outside the contact area
+    pub slip_x: Vec<f64>,
+    /// slip along y (as `slip_x`)
+    pub slip_y: Vec<f64>,
+    /// exterior, stick or slip
+    pub state: Vec<ElementState>,
+    /// Fx \[N\]: Σ tx dA, on the wheel
+    pub fx: f64,
+    /// Fy \[N\]: Σ ty dA, on the wheel
+    pub fy: f64,
+    /// Mz [N·m]: Σ (x ty − y tx) dA about the grid origin and z (out of the rail into the wheel), on the wheel
+    pub mz: f64,
+    /// Newton iterations
+    pub iterations: usize,
+    /// GMRES iterations, all Newton steps together
+    pub linear_iterations: usize,
+    /// final max_k |F_k| / τ_scale (module docs)
+    pub residual: f64,
+}
+
+impl TangentialSolution {
+    /// Number of elements in stick.
+    pub fn n_stick(&self) -> usize {
+        self.state.iter().filter(|s| **s == ElementState::Stick).count()
+    }
+
+    /// Number of elements in slip.
+    pub fn n_slip(&self) -> usize {
+        self.state.iter().filter(|s| **s == ElementState::Slip).count()
+    }
+}
+
+/// Steady rolling with creepages (ξ, η, φ) and friction μ on the contact
+/// area where `pressure` \[Pa\] (per element, e.g. `NormalSolution::pressure`)
+/// is positive (module docs, T3).
+///
+/// # Errors
+/// [`ExactError::LengthMismatch`], [`ExactError::NonFiniteInput`] for bad
+/// fields or creepages, [`ExactError::InvalidOption`] for μ ≤ 0 or bad
+/// options, [`ExactError::ContactAtGridEdge`] for pressure in the leading
+/// column i = nx − 1, [`ExactError::NotConverged`] with the last residual.
+pub fn solve_rolling(
+    influence: &Influence,
+    pressure: &[f64],
+    friction: f64,
+    creepage: Creepage,
+    options: &TangentialOptions,
+) -> Result<TangentialSolution, ExactError> {
+    for v in [creepage.xi, creepage.eta, creepage.phi] {
+        if !v.is_finite() {
+            return Err(ExactError::NonFiniteInput {
+                index: usize::MAX,
+                value: v,
+            });
+        }
+    }
+    let rigid = |x: f64, y: f64| (creepage.xi - creepage.phi * y, creepage.eta + creepage.phi * x);
+    solve(influence, pressure, friction, Kind::Rolling, &rigid, options)
+}
+
+/// Transient shift from rest: rigid shift and rotation `shift` of the
+/// wheel relative to the rail, friction μ, on the contact area where
+/// `pressure` \[Pa\] is positive (module docs, T4).
+///
+/// # Errors
+/// As [`solve_rolling`], except that contact may touch the grid edge.
+pub fn solve_shift(
+    influence: &Influence,
+    pressure: &[f64],
+    friction: f64,
+    shift: RigidShift,
+    options: &TangentialOptions,
+) -> Result<TangentialSolution, ExactError> {
+    for v in [shift.sx, shift.sy, shift.rotation] {
+        if !v.is_finite() {
+            return Err(ExactError::NonFiniteInput {
+                index: usize::MAX,
+                value: v,
+            });
+        }
+    }
+    let rigid = |x: f64, y: f64| (shift.sx - shift.rotation * y, shift.sy + shift.rotation * x);
+    solve(influence, pressure, friction, Kind::Shift, &rigid, options)
+}
+
+fn solve(
+    influence: &Influence,
+    pressure: &[f64],
+    friction: f64,
+    kind: Kind,
+    rigid: &dyn Fn(f64, f64) -> (f64, f64),
+    options: &TangentialOptions,
+) -> Result<TangentialSolution, ExactError> {
+    options.validate()?;
+    let grid = influence.grid();
+    let n = grid.len();
+    if pressure.len() != n {
+        return Err(ExactError::LengthMismatch {
+            expected: n,
+            got: pressure.len(),
+        });
+    }
+    if let Some((index, &value)) = pressure.iter().enumerate().find(|(_, p)| !p.is_finite()) {
+        return Err(ExactError::NonFiniteInput { index, value });
+    }
+    if !(friction > 0.0 && friction.is_finite()) {
+        return Err(ExactError::InvalidOption {
+            name: "friction",
+            value: friction,
+            expected: "0 < μ < ∞",
+        });
+    }
+    let p_max = pressure.iter().fold(0.0_f64, |m, &p| m.max(p));
+    if kind == Kind::Rolling {
+        let lead: Vec<f64> = (0..grid.ny)
+            .map(|j| pressure[grid.index(grid.nx - 1, j)])
+            .filter(|&p| p > 0.0)
+            .collect();
+        if !lead.is_empty() {
+            return Err(ExactError::ContactAtGridEdge {
+                n_edge: lead.len(),
+                p_edge_max: lead.iter().fold(0.0_f64, |m, &p| m.max(p)),
+                p_max,
+            });
+        }
+    }
+    let mut solver = Solver::new(influence, pressure, friction, kind, grid, rigid, options);
+    if let Some(start) = coarse_start(influence, pressure, friction, kind, rigid, options) {
+        for (c, &k) in solver.elems.iter().enumerate() {
+            solver.t[2 * c] = start.0[k];
+            solver.t[2 * c + 1] = start.1[k];
+        }
+    }
+    // traction scale of the criterion: the bound μ p_max, or the traction
+    // ρ |w| of one Jacobi step from rest when the creepage is so small that
+    // the traction stays far below the bound (module docs)
+    let w_max = solver.w.iter().fold(0.0_f64, |m, &v| m.max(v.abs()));
+    let scale = (friction * p_max).min(solver.rho * w_max);
+    let (iterations, linear_iterations, residual) = solver.run(options, scale)?;
+    Ok(solver.into_solution(iterations, linear_iterations, residual))
+}
+
+/// The traction of the problem on the grid coarsened by 2 (pressure
+/// averaged over the 2 × 2 children), injected into the fine grid; `None`
+/// if the grid cannot be coarsened or the coarse problem fails.
+fn coarse_start(
+    influence: &Influence,
+    pressure: &[f64],
+    friction: f64,
+    kind: Kind,
+    rigid: &dyn Fn(f64, f64) -> (f64, f64),
+    options: &TangentialOptions,
+) -> Option<(Vec<f64>, Vec<f64>)> {
+    let g = influence.grid();
+    let (nx, ny) = (g.nx, g.ny);
+    if !options.nested || !nx.is_multiple_of(2) || !ny.is_multiple_of(2) || nx < 32 || ny < 32 {
+        return None;
+    }
+    let (cx, cy) = (nx / 2, ny / 2);
+    let coarse = Grid::new(
+        cx,
+        cy,
+        g.x_min,
+        g.x_min + nx as f64 * g.dx,
+        g.y_min,
+        g.y_min + ny as f64 * g.dy,
+    )
+    .ok()?;
+    let mut p = vec![0.0; coarse.len()];
+    for jj in 0..cy {
+        for ii in 0..cx {
+            let (i, j) = (2 * ii, 2 * jj);
+            p[coarse.index(ii, jj)] = 0.25
+                * (pressure[g.index(i, j)]
+                    + pressure[g.index(i + 1, j)]
+                    + pressure[g.index(i, j + 1)]
+                    + pressure[g.index(i + 1, j + 1)]);
+        }
+    }
+    let coarse_influence = Influence::new(&coarse, influence.body());
+    let coarse_options = TangentialOptions {
+        tolerance: options.tolerance.max(1e-4),
+        ..*options
+    };
+    let sol = solve(&coarse_influence, &p, friction, kind, rigid, &coarse_options).ok()?;
+    // bilinear interpolation between the coarse centres, from coarse
+    // contact elements only (weights renormalised), so that the start is
+    // smooth where the traction is
+    let mut tx = vec![0.0; g.len()];
+    let mut ty = vec![0.0; g.len()];
+    let neighbours = |i: usize, n: usize| -> [(usize, f64); 2] {
+        // fine index i sits at coarse coordinate i/2 − 1/4
+        let ic = i / 2;
+        let other = if i.is_multiple_of(2) {
+            ic.checked_sub(1)
+        } else {
+            Some(ic + 1).filter(|&o| o < n)
+        };
+        match other {
+            Some(o) => [(ic, 0.75), (o, 0.25)],
+            None => [(ic, 1.0), (ic, 0.0)],
+        }
+    };
+    for j in 0..ny {
+        let wy = neighbours(j, cy);
+        for i in 0..nx {
+            if pressure[g.index(i, j)] <= 0.0 {
+                continue;
+            }
+            let wx = neighbours(i, cx);
+            let (mut sx, mut sy, mut sw) = (0.0, 0.0, 0.0);
+            for &(jj, vy) in &wy {
+                for &(ii, vx) in &wx {
+                    let kc = coarse.index(ii, jj);
+                    let w = vx * vy;
+                    if w > 0.0 && p[kc] > 0.0 {
+                        sx += w * sol.tx[kc];
+                        sy += w * sol.ty[kc];
+                        sw += w;
+                    }
+                }
+            }
+            if sw > 0.0 {
+                tx[g.index(i, j)] = sx / sw;
+                ty[g.index(i, j)] = sy / sw;
+            }
+        }
+    }
+    Some((tx, ty))
+}
+
+/// Per-element data of the generalised Jacobian (module docs).
+#[derive(Clone, Copy, Debug, Default)]
+struct JacRow {
+    /// true: stick row ρ (L dt)_k
+    stick: bool,
+    /// Π = (g/|z|)(I − ẑẑᵀ), symmetric: (p11, p12, p22)
+    pi: [f64; 3],
+}
+
+/// The solver's workspace; compact vectors hold (tx, ty) of the contact
+/// elements interleaved.
+struct Solver<'a> {
+    influence: &'a Influence,
+    kind: Kind,
+    grid: Grid,
+    /// flat grid index of each contact element
+    elems: Vec<usize>,
+    /// compact index of each grid element, usize::MAX outside contact
+    pos: Vec<usize>,
+    /// traction bound μ p per contact element \[Pa\]
+    bound: Vec<f64>,
+    /// rigid slip per contact element (compact, interleaved)
+    w: Vec<f64>,
+    /// ρ = 1/L_self \[Pa per unit slip\]
+    rho: f64,
+    /// local blocks of L: m = 0 self, m ≥ 1 upstream (i + m, j); [xx, xy, yx, yy]
+    blocks: Vec<[f64; 4]>,
+    jac: Vec<JacRow>,
+    // full-grid scratch
+    ftx: Vec<f64>,
+    fty: Vec<f64>,
+    fux: Vec<f64>,
+    fuy: Vec<f64>,
+    // compact state
+    t: Vec<f64>,
+    s: Vec<f64>,
+    f: Vec<f64>,
+    products: usize,
+}
+
+impl<'a> Solver<'a> {
+    fn new(
+        influence: &'a Influence,
+        pressure: &[f64],
+        friction: f64,
+        kind: Kind,
+        grid: &Grid,
+        rigid: &dyn Fn(f64, f64) -> (f64, f64),
+        options: &TangentialOptions,
+    ) -> Self {
+        let n = grid.len();
+        let mut elems = Vec::new();
+        let mut pos = vec![usize::MAX; n];
+        let mut bound = Vec::new();
+        let mut w = Vec::new();
+        for j in 0..grid.ny {
+            for i in 0..grid.nx {
+                let k = grid.index(i, j);
+                if pressure[k] > 0.0 {
+                    pos[k] = elems.len();
+                    elems.push(k);
+                    bound.push(friction * pressure[k]);
+                    let (wx, wy) = rigid(grid.x(i), grid.y(j));
+                    w.push(wx);
+                    w.push(wy);
+                }
+            }
+        }
+        let band = match kind {
+            Kind::Rolling => options.band.min(grid.nx),
+            Kind::Shift => 0,
+        };
+        let a = |c, di: isize| influence.coefficient(c, di, 0);
+        let blocks: Vec<[f64; 4]> = (0..=band as isize)
+            .map(|m| {
+                let block = |c| match kind {
+                    // D(−m, 0) = (A(−m, 0) − A(−m + 1, 0))/dx
+                    Kind::Rolling => (a(c, -m) - a(c, -m + 1)) / grid.dx,
+                    Kind::Shift => a(c, -m),
+                };
+                let xy = block(Component::Xy);
+                [block(Component::Xx), xy, xy, block(Component::Yy)]
+            })
+            .collect();
+        let self_l = 0.5 * (blocks[0][0] + blocks[0][3]);
+        let nc = elems.len();
+        Solver {
+            influence,
+            kind,
+            grid: *grid,
+            elems,
+            pos,
+            bound,
+            w,
+            rho: 1.0 / self_l,
+            blocks,
+            jac: vec![JacRow::default(); nc],
+            ftx: vec![0.0; n],
+            fty: vec![0.0; n],
+            fux: vec![0.0; n],
+            fuy: vec![0.0; n],
+            t: vec![0.0; 2 * nc],
+            s: vec![0.0; 2 * nc],
+            f: vec![0.0; 2 * nc],
+            products: 0,
+        }
+    }
+
+    /// y = L x on the contact elements (T3 or T4 without the rigid part).
+    fn apply_l(&mut self, x: &[f64], y: &mut [f64]) {
+        for (c, &k) in self.elems.iter().enumerate() {
+            self.ftx[k] = x[2 * c];
+            self.fty[k] = x[2 * c + 1];
+        }
+        self.influence
+            .tangential(&self.ftx, &self.fty, &mut self.fux, &mut self.fuy);
+        self.products += 1;
+        match self.kind {
+            Kind::Rolling => {
+                let r = 1.0 / self.grid.dx;
+                for (c, &k) in self.elems.iter().enumerate() {
+                    y[2 * c] = (self.fux[k] - self.fux[k + 1]) * r;
+                    y[2 * c + 1] = (self.fuy[k] - self.fuy[k + 1]) * r;
+                }
+            }
+            Kind::Shift => {
+                for (c, &k) in self.elems.iter().enumerate() {
+                    y[2 * c] = self.fux[k];
+                    y[2 * c + 1] = self.fuy[k];
+                }
+            }
+        }
+    }
+
+    /// s = w + L t and F = t − P(t − ρ s) for the traction `t`; returns ‖F‖₂ and max |F_k|.
+    fn residual(&mut self, t: &[f64], s: &mut [f64], f: &mut [f64]) -> (f64, f64) {
+        self.apply_l(t, s);
+        let (mut sum, mut max) = (0.0, 0.0_f64);
+        for c in 0..self.elems.len() {
+            let (sx, sy) = (s[2 * c] + self.w[2 * c], s[2 * c + 1] + self.w[2 * c + 1]);
+            s[2 * c] = sx;
+            s[2 * c + 1] = sy;
+            let (tx, ty) = (t[2 * c], t[2 * c + 1]);
+            let (zx, zy) = (tx - self.rho * sx, ty - self.rho * sy);
+            let (px, py) = project(zx, zy, self.bound[c]);
+            let (fx, fy) = (tx - px, ty - py);
+            f[2 * c] = fx;
+            f[2 * c + 1] = fy;
+            let m2 = fx * fx + fy * fy;
+            sum += m2;
+            max = max.max(m2.sqrt());
+        }
+        (sum.sqrt(), max)
+    }
+
+    /// The generalised Jacobian's rows at the current t, s.
+    fn update_jacobian(&mut self) {
+        for c in 0..self.elems.len() {
+            let (zx, zy) = (
+                self.t[2 * c] - self.rho * self.s[2 * c],
+                self.t[2 * c + 1] - self.rho * self.s[2 * c + 1],
+            );
+            let g = self.bound[c];
+            let nz = zx.hypot(zy);
+            self.jac[c] = if nz <= g {
+                JacRow {
+                    stick: true,
+                    pi: [0.0; 3],
+                }
+            } else {
+                let (ex, ey) = (zx / nz, zy / nz);
+                let r = g / nz;
+                JacRow {
+                    stick: false,
+                    pi: [r * (1.0 - ex * ex), -r * ex * ey, r * (1.0 - ey * ey)],
+                }
+            };
+        }
+    }
+
+    /// Newton iterations (module docs); returns (iterations, GMRES iterations, residual).
+    fn run(&mut self, options: &TangentialOptions, scale: f64) -> Result<(usize, usize, f64), ExactError> {
+        let nc = self.elems.len();
+        if nc == 0 || scale <= 0.0 {
+            return Ok((0, 0, 0.0));
+        }
+        let tol = options.tolerance;
+        let mut t = std::mem::take(&mut self.t);
+        let mut s = std::mem::take(&mut self.s);
+        // the start (zero or the coarse grid's) within the bound
+        for c in 0..nc {
+            let (px, py) = project(t[2 * c], t[2 * c + 1], self.bound[c]);
+            t[2 * c] = px;
+            t[2 * c + 1] = py;
+        }
+        let mut f = std::mem::take(&mut self.f);
+        let (mut norm, mut max) = self.residual(&t, &mut s, &mut f);
+        let mut gmres = Gmres::new(2 * nc, options.restart.min(2 * nc));
+        let mut d = vec![0.0; 2 * nc];
+        let mut rhs = vec![0.0; 2 * nc];
+        let mut t_try = vec![0.0; 2 * nc];
+        let mut s_try = vec![0.0; 2 * nc];
+        let mut f_try = vec![0.0; 2 * nc];
+        let mut eta = 0.1_f64;
+        let mut prev_norm = norm;
+        let mut linear = 0;
+        let mut iterations = 0;
+        while max / scale > tol {
+            if iterations == options.max_newton {
+                return Err(ExactError::NotConverged {
+                    iterations,
+                    residual: max / scale,
+                    tolerance: tol,
+                });
+            }
+            iterations += 1;
+            self.t.clone_from(&t);
+            self.s.clone_from(&s);
+            self.update_jacobian();
+            if iterations > 1 {
+                // Eisenstat & Walker (1996), choice 2 with safeguard
+                let ew = 0.9 * (norm / prev_norm).powi(2);
+                let safe = 0.9 * eta * eta;
+                eta = if safe > 0.1 { ew.max(safe) } else { ew };
+                eta = eta.min(0.1);
+            }
+            // do not solve below what the tolerance needs
+            let floor = 0.1 * tol * scale / norm;
+            let eta_k = eta.max(floor).min(0.5);
+            for (r, fv) in rhs.iter_mut().zip(&f) {
+                *r = -fv;
+            }
+            d.iter_mut().for_each(|v| *v = 0.0);
+            linear += gmres.solve(self, &rhs, &mut d, eta_k, options.max_linear);
+            // backtracking line search on ‖F‖₂
+            let mut alpha = 1.0;
+            loop {
+                for ((tt, tv), dv) in t_try.iter_mut().zip(&t).zip(&d) {
+                    *tt = tv + alpha * dv;
+                }
+                let (n_try, m_try) = self.residual(&t_try, &mut s_try, &mut f_try);
+                if n_try <= (1.0 - 1e-4 * alpha) * norm || alpha < 1.0 / 64.0 {
+                    std::mem::swap(&mut t, &mut t_try);
+                    std::mem::swap(&mut s, &mut s_try);
+                    std::mem::swap(&mut f, &mut f_try);
+                    prev_norm = norm;
+                    norm = n_try;
+                    max = m_try;
+                    break;
+                }
+                alpha *= 0.5;
+            }
+        }
+        self.t = t;
+        self.s = s;
+        self.f = f;
+        Ok((iterations, linear, max / scale))
+    }
+
+    fn into_solution(self, iterations: usize, linear_iterations: usize, residual: f64) -> TangentialSolution {
+        let n = self.grid.len();
+        let mut sol = TangentialSolution {
+            tx: vec![0.0; n],
+            ty: vec![0.0; n],
+            slip_x: vec![0.0; n],
+            slip_y: vec![0.0; n],
+            state: vec![ElementState::Exterior; n],
+            fx: 0.0,
+            fy: 0.0,
+            mz: 0.0,
+            iterations,
+            linear_iterations,
+            residual,
+        };
+        let da = self.grid.element_area();
+        let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
+        for (c, &k) in self.elems.iter().enumerate() {
+            let (tx, ty) = (self.t[2 * c], self.t[2 * c + 1]);
+            let (sx, sy) = (self.s[2 * c], self.s[2 * c + 1]);
+            sol.tx[k] = tx;
+            sol.ty[k] = ty;
+            sol.slip_x[k] = sx;
+            sol.slip_y[k] = sy;
+            let z = (tx - self.rho * sx).hypot(ty - self.rho * sy);
+            sol.state[k] = if z <= self.bound[c] {
+                ElementState::Stick
+            } else {
+                ElementState::Slip
+            };
+            let (i, j) = (k % self.grid.nx, k / self.grid.nx);
+            let (x, y) = (self.grid.x(i), self.grid.y(j));
+            fx += tx;
+            fy += ty;
+            mz += x * ty - y * tx;
+        }
+        sol.fx = fx * da;
+        sol.fy = fy * da;
+        sol.mz = mz * da;
+        sol
+    }
+}
+
+/// P_g(z): the projection of z onto the disc of radius g (T5).
+fn project(zx: f64, zy: f64, g: f64) -> (f64, f64) {
+    let n = zx.hypot(zy);
+    if n <= g {
+        (zx, zy)
+    } else {
+        let r = g / n;
+        (zx * r, zy * r)
+    }
+}
+
+/// What GMRES needs: the Jacobian and the preconditioner.
+trait LinearSystem {
+    /// y = J x
+    fn apply(&mut self, x: &[f64], y: &mut [f64]);
+    /// y = M⁻¹ x
+    fn precondition(&mut self, x: &[f64], y: &mut [f64]);
+}
+
+impl LinearSystem for Solver<'_> {
+    fn apply(&mut self, x: &[f64], y: &mut [f64]) {
+        self.apply_l(x, y);
+        let rho = self.rho;
+        for (c, row) in self.jac.iter().enumerate() {
+            let (vx, vy) = (y[2 * c], y[2 * c + 1]);
+            if row.stick {
+                y[2 * c] = rho * vx;
+                y[2 * c + 1] = rho * vy;
+            } else {
+                let (dx, dy) = (x[2 * c], x[2 * c + 1]);
+                let (ax, ay) = (dx - rho * vx, dy - rho * vy);
+                let [p11, p12, p22] = row.pi;
+                y[2 * c] = dx - (p11 * ax + p12 * ay);
+                y[2 * c + 1] = dy - (p12 * ax + p22 * ay);
+            }
+        }
+    }
+
+    fn precondition(&mut self, x: &[f64], y: &mut [f64]) {
+        let (nx, ny) = (self.grid.nx, self.grid.ny);
+        let rho = self.rho;
+        let band = self.blocks.len() - 1;
+        let b0 = self.blocks[0];
+        for j in 0..ny {
+            for i in (0..nx).rev() {
+                let c = self.pos[i + nx * j];
+                if c == usize::MAX {
+                    continue;
+                }
+                // q = Σ_m B_m y_(i+m, j), upstream elements already solved
+                let (mut qx, mut qy) = (0.0, 0.0);
+                for m in 1..=band.min(nx - 1 - i) {
+                    let cu = self.pos[i + m + nx * j];
+                    if cu != usize::MAX {
+                        let bm = self.blocks[m];
+                        let (ux, uy) = (y[2 * cu], y[2 * cu + 1]);
+                        qx += bm[0] * ux + bm[1] * uy;
+                        qy += bm[2] * ux + bm[3] * uy;
+                    }
+                }
+                let (rx, ry) = (x[2 * c], x[2 * c + 1]);
+                let row = self.jac[c];
+                // solve K y_c = r' with the 2×2 matrix K
+                let (k, r) = if row.stick {
+                    // ρ (B0 y + q) = r
+                    (b0, (rx / rho - qx, ry / rho - qy))
+                } else {
+                    // (I − Π + ρ Π B0) y = r − ρ Π q
+                    let [p11, p12, p22] = row.pi;
+                    let pb = [
+                        p11 * b0[0] + p12 * b0[2],
+                        p11 * b0[1] + p12 * b0[3],
+                        p12 * b0[0] + p22 * b0[2],
+                        p12 * b0[1] + p22 * b0[3],
+                    ];
+                    (
+                        [
+                            1.0 - p11 + rho * pb[0],
+                            -p12 + rho * pb[1],
+                            -p12 + rho * pb[2],
+                            1.0 - p22 + rho * pb[3],
+                        ],
+                        (rx - rho * (p11 * qx + p12 * qy), ry - rho * (p12 * qx + p22 * qy)),
+                    )
+                };
+                let det = k[0] * k[3] - k[1] * k[2];
+                y[2 * c] = (k[3] * r.0 - k[1] * r.1) / det;
+                y[2 * c + 1] = (k[0] * r.1 - k[2] * r.0) / det;
+            }
+        }
+    }
+}
+
+/// Restarted GMRES with right preconditioning (Saad & Schultz 1986),
+/// workspace allocated once.
+struct Gmres {
+    /// Krylov basis, (m + 1) vectors of length n
+    v: Vec<Vec<f64>>,
+    /// Hessenberg matrix, column-major (m + 1) × m
+    h: Vec<f64>,
+    cs: Vec<f64>,
+    sn: Vec<f64>,
+    g: Vec<f64>,
+    w: Vec<f64>,
+    z: Vec<f64>,
+    m: usize,
+}
+
+impl Gmres {
+    fn new(n: usize, m: usize) -> Self {
+        let m = m.max(1);
+        Gmres {
+            v: vec![vec![0.0; n]; m + 1],
+            h: vec![0.0; (m + 1) * m],
+            cs: vec![0.0; m],
+            sn: vec![0.0; m],
+            g: vec![0.0; m + 1],
+            w: vec![0.0; n],
+            z: vec![0.0; n],
+            m,
+        }
+    }
+
+    /// Solves A x = b to ‖b − A x‖ ≤ rel_tol ‖b‖ from the given x; returns the iterations.
+    fn solve<S: LinearSystem>(
+        &mut self,
+        sys: &mut S,
+        b: &[f64],
+        x: &mut [f64],
+        rel_tol: f64,
+        max_iter: usize,
+    ) -> usize {
+        let m = self.m;
+        let b_norm = norm2(b);
+        if b_norm == 0.0 {
+            x.iter_mut().for_each(|v| *v = 0.0);
+            return 0;
+        }
+        let target = rel_tol * b_norm;
+        let mut iters = 0;
+        loop {
+            // r = b − A x
+            sys.apply(x, &mut self.w);
+            for ((v, bv), wv) in self.v[0].iter_mut().zip(b).zip(&self.w) {
+                *v = bv - wv;
+            }
+            let beta = norm2(&self.v[0]);
+            if beta <= target || iters >= max_iter {
+                return iters;
+            }
+            self.v[0].iter_mut().for_each(|v| *v /= beta);
+            self.g.iter_mut().for_each(|v| *v = 0.0);
+            self.g[0] = beta;
+            let mut k_done = 0;
+            for k in 0..m {
+                // w = A M⁻¹ v_k
+                sys.precondition(&self.v[k], &mut self.z);
+                sys.apply(&self.z, &mut self.w);
+                iters += 1;
+                // modified Gram–Schmidt
+                for i in 0..=k {
+                    let hik = dot(&self.w, &self.v[i]);
+                    self.h[i + (m + 1) * k] = hik;
+                    for (wv, vv) in self.w.iter_mut().zip(&self.v[i]) {
+                        *wv -= hik * vv;
+                    }
+                }
+                let hk1 = norm2(&self.w);
+                self.h[k + 1 + (m + 1) * k] = hk1;
+                if hk1 > 0.0 {
+                    for (vv, wv) in self.v[k + 1].iter_mut().zip(&self.w) {
+                        *vv = wv / hk1;
+                    }
+                }
+                // apply the previous rotations, then a new one
+                for i in 0..k {
+                    let (a, bb) = (self.h[i + (m + 1) * k], self.h[i + 1 + (m + 1) * k]);
+                    self.h[i + (m + 1) * k] = self.cs[i] * a + self.sn[i] * bb;
+                    self.h[i + 1 + (m + 1) * k] = -self.sn[i] * a + self.cs[i] * bb;
+                }
+                let (a, bb) = (self.h[k + (m + 1) * k], self.h[k + 1 + (m + 1) * k]);
+                let r = a.hypot(bb);
+                let (c, s) = if r == 0.0 { (1.0, 0.0) } else { (a / r, bb / r) };
+                self.cs[k] = c;
+                self.sn[k] = s;
+                self.h[k + (m + 1) * k] = r;
+                self.h[k + 1 + (m + 1) * k] = 0.0;
+                self.g[k + 1] = -s * self.g[k];
+                self.g[k] *= c;
+                k_done = k + 1;
+                if self.g[k + 1].abs() <= target || iters >= max_iter || hk1 == 0.0 {
+                    break;
+                }
+            }
+            // y = H⁻¹ g (upper triangular), x += M⁻¹ V y
+            let mut y = vec![0.0; k_done];
+            for i in (0..k_done).rev() {
+                let mut s = self.g[i];
+                for (l, yl) in y.iter().enumerate().take(k_done).skip(i + 1) {
+                    s -= self.h[i + (m + 1) * l] * yl;
+                }
+                y[i] = s / self.h[i + (m + 1) * i];
+            }
+            self.w.iter_mut().for_each(|v| *v = 0.0);
+            for (l, yl) in y.iter().enumerate() {
+                for (wv, vv) in self.w.iter_mut().zip(&self.v[l]) {
+                    *wv += yl * vv;
+                }
+            }
+            sys.precondition(&self.w, &mut self.z);
+            for (xv, zv) in x.iter_mut().zip(&self.z) {
+                *xv += zv;
+            }
+            if self.g[k_done].abs() <= target || iters >= max_iter {
+                return iters;
+            }
+        }
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn norm2(a: &[f64]) -> f64 {
+    dot(a, a).sqrt()
+}
