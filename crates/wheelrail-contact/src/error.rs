@@ -151,4 +151,8 @@ pub enum CreepError {
         /// the model
         model: &'static str,
     },
+    /// The exact half-space solver failed (no contact, not converged,
+    /// contact at the grid edge, ...), with its own numbers.
+    #[error("exact theory: {0}")]
+    Exact(#[from] crate::exact::ExactError),
 }

@@ -334,31 +334,12 @@ pub fn c33_small_spin(a: f64, b: f64, nu: f64, grid: ExactGrid) -> Result<f64, E
     Ok(-s.tangential.mz / (c.powi(4) * g * phi))
 }
 
-/// An [`ExactError`] as a [`CreepError`] (the creep interface has no
-/// variant for it: the numbers are kept in `InvalidParameter`).
+/// An [`ExactError`] as a [`CreepError`]: a non-positive load keeps the
+/// interface's own variant, everything else is carried whole.
 fn creep_error(e: ExactError) -> CreepError {
-    let (name, value, expected) = match e {
-        ExactError::InvalidGrid { nx, .. } => ("grid", nx as f64, "a valid grid"),
-        ExactError::InvalidHalfSpace { poisson_ratio, .. } => ("poisson_ratio", poisson_ratio, "0 ≤ ν ≤ 0.5"),
-        ExactError::LengthMismatch { got, .. } => ("field length", got as f64, "one value per element"),
-        ExactError::NonFiniteInput { value, .. } => ("input", value, "finite"),
-        ExactError::NonPositiveLoad { load } => return CreepError::InvalidNormalLoad { n: load },
-        ExactError::InvalidOption { name, value, .. } => (name, value, "a valid solver option"),
-        ExactError::NoContact { approach, .. } => ("approach", approach, "contact"),
-        ExactError::NotConverged { residual, .. } => {
-            ("residual", residual, "below the solver tolerance (not converged)")
-        }
-        ExactError::ContactAtGridEdge { p_edge_max, .. } => (
-            "pressure at the grid edge",
-            p_edge_max,
-            "0 (enlarge the potential contact area)",
-        ),
-    };
-    CreepError::InvalidParameter {
-        model: MODEL,
-        name,
-        value,
-        expected,
+    match e {
+        ExactError::NonPositiveLoad { load } => CreepError::InvalidNormalLoad { n: load },
+        other => CreepError::Exact(other),
     }
 }
 
