@@ -26,9 +26,9 @@ use std::hint::black_box;
 use std::time::Duration;
 use wheelrail_contact::creep::{ContactPatch, Creepage, EllipticPatch};
 use wheelrail_contact::exact::model::Exact;
+use wheelrail_contact::exact::model::GapPatch;
 use wheelrail_contact::exact::normal::{solve_normal, NormalTarget};
 use wheelrail_contact::exact::tangential::solve_rolling;
-use wheelrail_contact::exact::model::GapPatch;
 use wheelrail_contact::exact::{ExactError, Grid, HalfSpace, Influence};
 use wheelrail_core::{Material, MaterialPair};
 use wheelrail_geometry::{gap_surfaces, ContactSolver, GapOptions, SearchOptions, Side, Track, Wheelset};
@@ -79,14 +79,26 @@ fn bench_rolling(c: &mut Criterion) {
 fn mbench_patch(n: usize, load: f64, steel: &MaterialPair) -> GapPatch {
     let wheel = Profile::from_points(builtin("S1002").unwrap(), 0.0).unwrap();
     let rail = Profile::from_points(builtin("UIC60").unwrap(), 0.0).unwrap();
-    let solver = ContactSolver::new(&Wheelset::symmetric(wheel), &Track::symmetric(rail, 0.0), SearchOptions::default())
-        .unwrap();
-    let surface = gap_surfaces(&solver, 0.0, Side::Left, &GapOptions::default()).unwrap().remove(0);
+    let solver = ContactSolver::new(
+        &Wheelset::symmetric(wheel),
+        &Track::symmetric(rail, 0.0),
+        SearchOptions::default(),
+    )
+    .unwrap();
+    let surface = gap_surfaces(&solver, 0.0, Side::Left, &GapOptions::default())
+        .unwrap()
+        .remove(0);
     let k0 = surface.at(1.0, 0.0) - surface.at(0.0, 0.0); // k/2 at x = 1 m
     let (g, nu) = (steel.combined_shear_modulus(), steel.combined_poisson_ratio());
     let mut h_max = 50e-6;
     loop {
-        let inside: Vec<f64> = surface.s.iter().zip(&surface.h0).filter(|(_, h)| **h < h_max).map(|(s, _)| *s).collect();
+        let inside: Vec<f64> = surface
+            .s
+            .iter()
+            .zip(&surface.h0)
+            .filter(|(_, h)| **h < h_max)
+            .map(|(s, _)| *s)
+            .collect();
         let (s_min, s_max) = (inside[0], inside[inside.len() - 1]);
         let x_max = (h_max / k0).sqrt();
         let grid = Grid::new(n, n, -x_max, x_max, s_min, s_max).unwrap();
