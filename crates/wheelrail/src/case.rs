@@ -34,6 +34,10 @@ pub struct RawCase {
     pub patch: Option<RawPatch>,
     /// `[creep]`
     pub creep: Option<RawCreep>,
+    /// `[contact]`: one problem of Kalker's exact theory (`wheelrail contact`)
+    pub contact: Option<crate::commands::contact::RawContact>,
+    /// `[curving]`: steady curving (`wheelrail curve`)
+    pub curving: Option<crate::commands::curve::RawCurving>,
 }
 
 /// `[patch]`: an elliptic contact patch by its semi-axes and load (instead of `[hertz]`).
@@ -58,6 +62,8 @@ pub struct RawCreep {
     pub fastsim: Option<RawFastsim>,
     pub polach: Option<RawPolach>,
     pub traction_map: Option<RawTractionMap>,
+    /// `[creep.exact]`
+    pub exact: Option<crate::commands::creep::RawExactCreep>,
 }
 
 /// `[creep.sweep]`: one creepage swept over a range.

@@ -65,6 +65,20 @@ enum Command {
         #[command(flatten)]
         common: CommonArgs,
     },
+    /// One contact problem by Kalker's exact half-space theory: pressure, traction, stick/slip.
+    Contact {
+        /// TOML case file (see docs/case-files.md)
+        case: PathBuf,
+        #[command(flatten)]
+        common: CommonArgs,
+    },
+    /// Steady curving of a wheelset (the thesis' CURV): one operating point or a sweep.
+    Curve {
+        /// TOML case file (see docs/case-files.md)
+        case: PathBuf,
+        #[command(flatten)]
+        common: CommonArgs,
+    },
     /// Rigid wheelset/track contact geometry table (the thesis' WHRAIL).
     Geometry {
         /// TOML case file (see docs/case-files.md)
@@ -103,6 +117,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Hertz { case, common } => commands::hertz::run(&case, &common),
         Command::Creep { case, common } => commands::creep::run(&case, &common),
+        Command::Contact { case, common } => commands::contact::run(&case, &common),
+        Command::Curve { case, common } => commands::curve::run(&case, &common),
         Command::Geometry { case, common } => commands::geometry::run(&case, &common),
         Command::Profile {
             file,

@@ -48,3 +48,34 @@ pub const EX1_BOUSSINESQ_TAU_OCT_PA: f64 = 209_650_420.727_715_7;
 pub const TABLE1_CREEPAGE: f64 = 0.001;
 /// Same source: (SIS, F/(μN)) pairs.
 pub const TABLE1_FE_NORMALISED: [(f64, f64); 2] = [(1e7, 0.0371), (1e8, 0.2500)];
+
+// ---- Moas (1987), section 5.4: the steady-curving example (Figure 26) ----
+
+/// Moas (1987), §5.4, Figure 26: track semi-gauge a = 2.2083 ft.
+pub const CURVE_SEMI_GAUGE_FT: f64 = 2.2083;
+/// Moas (1987), §5.4, Figure 26: superelevation φ_SE = 0.2264 rad (as printed).
+pub const CURVE_SUPERELEVATION_RAD: f64 = 0.2264;
+/// Moas (1987), §5.4, first case (Figures 27–29): curve radius R = 1145 ft, speed varied.
+pub const CURVE_RADIUS_FT: f64 = 1145.0;
+/// Moas (1987), §5.4, second case (Figures 30–32): speed V = 75 ft/s, radius varied.
+pub const CURVE_SPEED_FT_S: f64 = 75.0;
+/// Moas (1987), end of §5.4: the five conclusions of the two curving cases, in its words.
+pub const CURVE_CONCLUSIONS: [&str; 5] = [
+    "The wheelset yaw is coupled to the wheelset lateral load. A cant deficiency results in a lateral force unbalance and wheelset yaw.",
+    "The wheelset lateral displacement is coupled to the wheelset yaw moment. In curving, a yaw moment is produced from the unbalance of the longitudinal creep forces.",
+    "During flanging, the longitudinal creep forces developed at the two contact points of the flanging wheel are in opposite directions. This produces a moment that balances the net yaw moment due to curving.",
+    "The normal loads at the wheels are proportional to the cant deficiency for single-point contact.",
+    "The change in the wheelset spin angular velocity is proportional to the cant deficiency.",
+];
+
+// ---- Moas (1987), section 4.5: Example #2, the non-Hertzian static contact ----
+
+/// Moas (1987), §4.5, Example #2 (non-Hertzian): body 1's radius in the
+/// rolling direction, R1 = 16.5 in (as Example #1).
+pub const EX2_R1_IN: f64 = 16.5;
+/// Same source: body 1's lateral radius R'1 = 14.0 in for z > 0 (R'1 = ∞
+/// for z < 0; the thesis' z is our lateral y).
+pub const EX2_R1P_POSITIVE_Z_IN: f64 = 14.0;
+/// Same source: body 2, the cylinder of Example #1, R'2 = 10.0 in (R2 = ∞);
+/// both bodies pressed together by P = 3500 lb.
+pub const EX2_R2P_IN: f64 = 10.0;

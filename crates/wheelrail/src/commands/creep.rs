@@ -7,7 +7,9 @@
 //! and, when FASTSIM is among the
 //! models, `traction_map.svg` / `traction_map.csv` (its traction field with
 //! the adhesion region outlined). `--json` prints an array with one object
-//! per evaluation.
+//! per evaluation. `exact` (Kalker's exact theory, boundary elements) is
+//! evaluated only when listed: an element costs some 500 FASTSIM cells
+//! ([`exact_work`]), and [`MAX_WORK`] counts it so.
 
 use crate::case::CaseFile;
 use crate::commands::hertz;
@@ -16,18 +18,47 @@ use crate::plot::{panel_svg, stacked_svg, traction_map_svg, Panel, Series};
 use crate::CommonArgs;
 use anyhow::{anyhow, bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 use wheelrail_contact::creep::fastsim::{FlexibilityWeighting, TractionBound};
 use wheelrail_contact::creep::{
     CreepInput, CreepModel, Creepage, EllipticPatch, Fastsim, FastsimGrid, Heuristic, Linear, Polach,
     PolachFrictionDecay, TractionField, MAX_CREEPAGE, MAX_SPIN_CREEPAGE,
 };
+use wheelrail_contact::exact::model::{Exact, ExactGrid};
 use wheelrail_contact::{CreepMatrix, HertzSolution};
 use wheelrail_core::{Dimension, RawQuantity};
 
 /// The models by the names case files use.
-pub const MODEL_NAMES: [&str; 4] = ["linear", "heuristic", "fastsim", "polach"];
+pub const MODEL_NAMES: [&str; 5] = ["linear", "heuristic", "fastsim", "polach", "exact"];
+
+/// The models evaluated when `[creep] models` is not given (all but `exact`,
+/// whose cost is another order).
+pub const DEFAULT_MODELS: [&str; 4] = ["linear", "heuristic", "fastsim", "polach"];
+
+/// The work of one exact-theory element per evaluation, in FASTSIM cells
+/// (~16 ns each), per binary digit of the element count: an evaluation of
+/// n elements counts `n · 50 · log2(n)` cells. Measured in release on 2
+/// cores (Example #1, 101-point ξ sweep): 6 ms per evaluation at 32×32,
+/// 29 ms at 64×64, 180 ms at 128×128, i.e. 360, 450 and 690 cells per
+/// element against 500, 600 and 700 counted.
+pub const EXACT_ELEMENT_WORK_PER_LOG2: u64 = 50;
+
+/// The FASTSIM-cell work of one exact evaluation on an nx × ny grid.
+pub fn exact_work(nx: usize, ny: usize) -> u64 {
+    let n = (nx * ny) as u64;
+    n * EXACT_ELEMENT_WORK_PER_LOG2 * u64::from(n.max(2).ilog2())
+}
+
+/// `[creep.exact]`: the exact theory's grid.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawExactCreep {
+    pub nx: Option<usize>,
+    pub ny: Option<usize>,
+    /// potential contact area = the ellipse's box × (1 + margin)
+    pub margin: Option<RawQuantity>,
+}
 
 /// FASTSIM's default grid when `[creep.fastsim]` does not set one.
 pub const FASTSIM_DEFAULT_GRID: usize = 50;
@@ -81,6 +112,7 @@ pub struct CreepCase {
     /// the creepage of the FASTSIM traction map
     pub map_creepage: Creepage,
     pub fastsim: Fastsim,
+    pub exact: Exact,
 }
 
 /// One evaluation, as `--json` prints it (SI; `mz` null where the model has none).
@@ -107,6 +139,7 @@ pub fn build_models(
     names: &[String],
     fastsim: Fastsim,
     polach: Polach,
+    exact: Exact,
 ) -> Result<Vec<Box<dyn CreepModel>>> {
     let mut models: Vec<Box<dyn CreepModel>> = Vec::new();
     for (i, name) in names.iter().enumerate() {
@@ -115,6 +148,7 @@ pub fn build_models(
             "heuristic" => Box::new(Heuristic),
             "fastsim" => Box::new(fastsim),
             "polach" => Box::new(polach),
+            "exact" => Box::new(exact),
             other => bail!(
                 "{}: unknown creep model \"{other}\"; expected one of {}",
                 case.at("creep", &format!("models[{i}]")),
@@ -347,14 +381,45 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
     })?;
     let names: Vec<String> = match &c.models {
         Some(m) => m.clone(),
-        None => MODEL_NAMES.iter().map(|s| s.to_string()).collect(),
+        None => DEFAULT_MODELS.iter().map(|s| s.to_string()).collect(),
     };
-    let models = build_models(case, &names, fastsim, polach)?;
+    let ec = c.exact.as_ref();
+    let mut exact = Exact::default();
+    // default: the model's own 40 × 40 (wheelrail_contact::exact::model)
+    exact.grid = ExactGrid {
+        nx: ec.and_then(|e| e.nx).unwrap_or(exact.grid.nx),
+        ny: ec.and_then(|e| e.ny).unwrap_or(exact.grid.ny),
+    };
+    exact
+        .grid
+        .validate()
+        .map_err(|e| anyhow!("{}: {e}", case.at("creep.exact", "nx / ny")))?;
+    if exact.grid.nx * exact.grid.ny > crate::commands::contact::MAX_ELEMENTS {
+        bail!(
+            "{}: {} × {} elements is more than the {} (512 × 512) accepted",
+            case.at("creep.exact", "nx / ny"),
+            exact.grid.nx,
+            exact.grid.ny,
+            crate::commands::contact::MAX_ELEMENTS
+        );
+    }
+    if let Some(m) = ec.and_then(|e| e.margin.as_ref()) {
+        exact.margin = case.quantity("creep.exact", "margin", m, Dimension::Dimensionless)?;
+        if !(0.02..=3.0).contains(&exact.margin) {
+            bail!(
+                "{}: expected 0.02 … 3 (a fraction of the semi-axes), got {}",
+                case.at("creep.exact", "margin"),
+                exact.margin
+            );
+        }
+    }
+    let models = build_models(case, &names, fastsim, polach, exact)?;
     let listed = |name: &str| models.iter().any(|m| m.name() == name);
     for (section, given, model) in [
         ("creep.fastsim", c.fastsim.is_some(), "fastsim"),
         ("creep.traction_map", c.traction_map.is_some(), "fastsim"),
         ("creep.polach", c.polach.is_some(), "polach"),
+        ("creep.exact", c.exact.is_some(), "exact"),
     ] {
         if given && !listed(model) {
             bail!(
@@ -442,19 +507,34 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
         models,
         map_creepage,
         fastsim,
+        exact,
     };
     // ~16 ns per FASTSIM cell on this machine class: 5e10 cells is ~15 minutes
     if cc.work() > MAX_WORK {
         bail!(
-            "{}: {} points × {}×{} FASTSIM cells is {:.1e} cell evaluations (limit {MAX_WORK:e}, ~15 min); use fewer [creep.sweep] points or a coarser [creep.fastsim] grid",
+            "{}: {} points × ({}×{} FASTSIM cells{}) is {:.1e} cell evaluations (limit {MAX_WORK:e}, ~15 min); use fewer [creep.sweep] points or a coarser [creep.fastsim] / [creep.exact] grid",
             case.path.display(),
             cc.creepages().len(),
             cc.fastsim.grid.nx,
             cc.fastsim.grid.ny,
+            if listed_exact(&cc) {
+                format!(
+                    " + {}×{} exact elements, counted as {} cells",
+                    cc.exact.grid.nx,
+                    cc.exact.grid.ny,
+                    exact_work(cc.exact.grid.nx, cc.exact.grid.ny)
+                )
+            } else {
+                String::new()
+            },
             cc.work() as f64
         );
     }
     Ok(cc)
+}
+
+fn listed_exact(cc: &CreepCase) -> bool {
+    cc.models.iter().any(|m| m.name() == "exact")
 }
 
 /// The most FASTSIM cell evaluations one run may ask for.
@@ -499,7 +579,8 @@ impl CreepCase {
         self.evaluate_with(|| {})
     }
 
-    /// A rough count of the work, in FASTSIM cells (other models count 1 per point).
+    /// A rough count of the work, in FASTSIM cells (an exact-theory
+    /// evaluation counts [`exact_work`]; other models count 1 per point).
     pub fn work(&self) -> u64 {
         let per_point: u64 = self
             .models
@@ -507,6 +588,8 @@ impl CreepCase {
             .map(|m| {
                 if m.name() == "fastsim" {
                     (self.fastsim.grid.nx * self.fastsim.grid.ny) as u64
+                } else if m.name() == "exact" {
+                    exact_work(self.exact.grid.nx, self.exact.grid.ny)
                 } else {
                     1
                 }

@@ -1,7 +1,11 @@
 //! One module per subcommand.
 
+pub mod contact;
 pub mod creep;
+pub mod curve;
 pub mod geometry;
 pub mod hertz;
 pub mod profile;
 pub mod reproduce;
+pub mod reproduce_curving;
+pub mod reproduce_exact;

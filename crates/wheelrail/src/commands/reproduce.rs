@@ -33,6 +33,7 @@ struct ReproduceOut {
     mbench_comparisons: Vec<Comparison>,
     figure7: Vec<creep::Evaluation>,
     figure7_comparisons: Vec<Comparison>,
+    exact: crate::commands::reproduce_exact::ExactOut,
 }
 
 #[derive(Serialize)]
@@ -46,7 +47,7 @@ struct GeometrySummary {
 
 pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     let dir = out.unwrap_or_else(|| PathBuf::from("out/report"));
-    let steps = 4;
+    let steps = 5;
     let bar = ProgressBar::new(steps)
         .with_style(ProgressStyle::with_template("{spinner} [{pos}/{len}] {msg}").expect("static template"));
 
@@ -68,6 +69,10 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     let f7 = f7_case.evaluate().context("Figure 7 analogue")?;
     bar.inc(1);
 
+    bar.set_message("Kalker's exact theory: Figures 19, 21 and 7");
+    let exact = crate::commands::reproduce_exact::compute(&f7_case).context("exact theory")?;
+    bar.inc(1);
+
     bar.set_message("writing the report");
     let mut files = Outputs::default();
     let mut report = Report::default();
@@ -79,6 +84,8 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
         &mut files,
     )?;
     let f7_rows = figure7_section(&f7_case, &f7, &mut report, &mut files)?;
+    let exact_out = crate::commands::reproduce_exact::sections(&exact, &f7_case, &f7, &mut report, &mut files)?;
+    crate::commands::reproduce_curving::section(&mut report, &mut files).context("section 5.4, steady curving")?;
     later_section(&mut report);
     let html = report.html(
         "wheelrail: the examples of Moas (1987), reproduced",
@@ -104,6 +111,7 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
             mbench_comparisons: mb_rows,
             figure7: f7,
             figure7_comparisons: f7_rows,
+            exact: exact_out,
         };
         say(serde_json::to_string_pretty(&o)?);
     } else {
@@ -422,8 +430,7 @@ fn figure7_section(
 fn later_section(report: &mut Report) {
     report.heading("Not yet reproduced");
     report.list(&[
-        "Figure 7: Kalker's exact theory (DUVORAL/CONTACT) is not yet on the plot; it comes with the half-space solver (a later issue).".into(),
-        "Example #2 (non-Hertzian static contact, Figure 21) and Example #3 (rolling contact, Figures 23–24, Table 1): need Kalker's exact half-space theory and the finite element model (later issues).".into(),
-        "Section 5.4, Figures 27–32 (steady curving): need the curving solver (a later issue).".into(),
+        "Example #3 (rolling contact, Figures 23–24, Table 1): needs the finite element model (a later issue); Kalker's exact theory now gives its reference values (Figure 7 analogue with the exact theory, above). The thesis' own finite-element results of Examples #1 and #2 (Figures 19, 21) and CONWHEEL's Example #2 solution are not available as numbers, so those figures show our exact theory against Hertz only.".into(),
+        "Section 5.4, Figures 27–32 (steady curving): the thesis' profile pair (CNA 33-inch wheel on AREA 132-lb rail) is not available, so the curves above (a substitute North American pair) compare in their trends, not their numbers; case 1 runs on R = 2500 ft because our pair flanges on the thesis' 1145 ft.".into(),
     ]);
 }

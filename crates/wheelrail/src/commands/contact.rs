@@ -1,0 +1,761 @@
+//! `wheelrail contact CASE.toml`: one contact problem solved by Kalker's
+//! exact half-space theory (boundary elements, `wheelrail_contact::exact`).
+//!
+//! The undeformed gap comes from `[hertz]` (the quadratic A x² + B y²), the
+//! thesis' Example #2 bodies (`[contact.moas_example2]`) or two real
+//! profiles at a lateral shift (`[wheelset]`, `[track]`, `[geometry]` and
+//! `[contact.profiles]`, one reference plane per contact region of the
+//! wheel). The normal problem is solved for the load (or the approach);
+//! then, for `problem = "rolling"` or `"shift"`, the tangential problem on
+//! that pressure. Outputs (docs/case-files.md, `[contact]`): `grid.csv`,
+//! `pressure.svg`, `traction.svg` (tangential problems), and with `--json`
+//! the totals: one object, or for the `profiles` gap an array with one
+//! object per contact region.
+//!
+//! Potential contact area ("auto" extent): the Hertz ellipse's box enlarged
+//! by `margin` for the `hertz` gap; for the other gaps the box of the
+//! interpenetration region {h < δ} at a generous trial approach (which
+//! holds the contact area, since e = h − δ + u_n = 0 there and u_n ≥ 0),
+//! solved once, then refitted to the contact area found, enlarged by
+//! `margin`, and solved again.
+//!
+//! | module | holds |
+//! |---|---|
+//! | this file | the case file: raw `[contact]` → validated [`ContactCase`]; `run` |
+//! | `patch` | the gap of each patch (`Shape`), the potential contact area, the normal and tangential solves |
+//! | `output` | totals for `--json` ([`PatchTotals`]), `grid.csv`, the SVG heat maps |
+
+mod output;
+mod patch;
+
+pub use output::{pressure_svg, totals, traction_svg, PatchTotals};
+pub use patch::{solve, NormalPatch, PatchResult};
+
+use crate::case::CaseFile;
+use crate::commands::{geometry, hertz};
+use crate::output::say;
+use crate::CommonArgs;
+use anyhow::{bail, Context, Result};
+use serde::Deserialize;
+use std::path::Path;
+use wheelrail_contact::creep::{Creepage, MAX_CREEPAGE, MAX_SPIN_CREEPAGE};
+use wheelrail_contact::exact::tangential::{RigidShift, TangentialOptions};
+use wheelrail_contact::exact::{HalfSpace, NormalOptions};
+use wheelrail_contact::{HertzGeometry, HertzSolution};
+use wheelrail_core::{Dimension, MaterialPair, RawQuantity};
+use wheelrail_geometry::{gap_surfaces, ContactSolver, GapOptions, GapSurface, Side};
+
+/// `[contact]`: the gap, the load, the grid and the problem of one exact solve.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawContact {
+    /// `"hertz"` (from `[hertz]`), `"moas_example2"` or `"profiles"`
+    pub gap: Option<String>,
+    /// `"normal"`, `"rolling"` or `"shift"`
+    pub problem: Option<String>,
+    /// N: total normal load (not with the `hertz` gap, whose load is `[hertz] normal_load`)
+    pub normal_load: Option<RawQuantity>,
+    /// δ: approach of the two bodies instead of the load
+    pub approach: Option<RawQuantity>,
+    /// μ: Coulomb friction (tangential problems)
+    pub friction: Option<RawQuantity>,
+    /// ξ (rolling)
+    pub xi: Option<RawQuantity>,
+    /// η (rolling)
+    pub eta: Option<RawQuantity>,
+    /// φ (rolling)
+    pub phi: Option<RawQuantity>,
+    /// Fx target of the transient shift
+    pub force_x: Option<RawQuantity>,
+    /// Fy target of the transient shift
+    pub force_y: Option<RawQuantity>,
+    /// rigid shift of the wheel over the rail along x (transient shift)
+    pub shift_x: Option<RawQuantity>,
+    /// rigid shift along y (transient shift)
+    pub shift_y: Option<RawQuantity>,
+    /// rigid rotation about the normal (transient shift)
+    pub rotation: Option<RawQuantity>,
+    /// `[contact.grid]`
+    pub grid: Option<RawContactGrid>,
+    /// `[contact.moas_example2]`
+    pub moas_example2: Option<RawExample2>,
+    /// `[contact.profiles]`
+    pub profiles: Option<RawProfileGap>,
+    /// `[contact.solver]`
+    pub solver: Option<RawContactSolver>,
+}
+
+/// `[contact.grid]`: the elements and the potential contact area.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawContactGrid {
+    pub nx: Option<usize>,
+    pub ny: Option<usize>,
+    /// automatic extent: the estimated patch's box enlarged by this fraction
+    pub margin: Option<RawQuantity>,
+    pub x_min: Option<RawQuantity>,
+    pub x_max: Option<RawQuantity>,
+    pub y_min: Option<RawQuantity>,
+    pub y_max: Option<RawQuantity>,
+}
+
+/// `[contact.moas_example2]`: the radii of the thesis' Example #2 bodies.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawExample2 {
+    /// R1: body 1 in the rolling direction
+    pub r1: RawQuantity,
+    /// R'1 for y < 0 (the thesis' z < 0)
+    pub r1p_negative_y: RawQuantity,
+    /// R'1 for y > 0
+    pub r1p_positive_y: RawQuantity,
+    /// R'2: body 2 laterally
+    pub r2p: RawQuantity,
+}
+
+/// `[contact.profiles]`: how the undeformed gap is sampled from the profiles.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawProfileGap {
+    /// lateral shift of the wheelset (positive toward the left rail)
+    pub shift: RawQuantity,
+    /// `"left"` or `"right"` wheel
+    pub side: String,
+    pub half_width: Option<RawQuantity>,
+    pub samples: Option<usize>,
+    pub max_gap: Option<RawQuantity>,
+}
+
+/// `[contact.solver]`: tolerances of the iterative solvers.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawContactSolver {
+    pub tolerance: Option<f64>,
+    pub max_iterations: Option<usize>,
+}
+
+/// Default elements along x and y.
+pub const DEFAULT_GRID: usize = 64;
+/// Default enlargement of the estimated patch's box (fraction of its half-size).
+pub const DEFAULT_MARGIN: f64 = 0.15;
+/// The largest grid a case may ask for (nx · ny elements): 512 × 512.
+pub const MAX_ELEMENTS: usize = 512 * 512;
+/// Grids from this many elements (summed over the patches) show a progress spinner.
+const PROGRESS_ELEMENTS: usize = 128 * 128;
+
+/// Where the undeformed gap comes from.
+pub enum GapKind {
+    /// `h = A x² + B y²` with the Hertz solution of `[hertz]` (its load is N).
+    Hertz {
+        geometry: HertzGeometry,
+        solution: HertzSolution,
+    },
+    /// The thesis' Example #2 bodies (Moas 1987 §4.5), radii \[m\].
+    Example2 {
+        r1: f64,
+        r1p_negative_y: f64,
+        r1p_positive_y: f64,
+        r2p: f64,
+    },
+    /// One wheel of a wheelset on its rail at a lateral shift.
+    Profiles {
+        surfaces: Vec<GapSurface>,
+        shift: f64,
+        side: Side,
+    },
+}
+
+/// What fixes the normal problem.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LoadSpec {
+    /// total normal load \[N\] (for `profiles`: the wheel's vertical load)
+    Load(f64),
+    /// approach \[m\] (for `profiles`: the vertical approach of the wheel)
+    Approach(f64),
+}
+
+/// What the transient shift is driven by.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ShiftTarget {
+    /// a rigid shift and rotation of the wheel relative to the rail
+    Rigid(RigidShift),
+    /// the tangential force on the wheel along x \[N\] (shift along x only)
+    ForceX(f64),
+    /// the tangential force on the wheel along y \[N\] (shift along y only)
+    ForceY(f64),
+}
+
+/// The problem solved after the normal one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Problem {
+    Normal,
+    Rolling { friction: f64, creepage: Creepage },
+    Shift { friction: f64, target: ShiftTarget },
+}
+
+impl Problem {
+    fn name(&self) -> &'static str {
+        match self {
+            Problem::Normal => "normal",
+            Problem::Rolling { .. } => "rolling",
+            Problem::Shift { .. } => "shift",
+        }
+    }
+}
+
+/// The potential contact area.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Extent {
+    /// estimated from the gap and enlarged by this fraction of the half-size
+    Auto { margin: f64 },
+    /// given: x_min, x_max, y_min, y_max \[m\]
+    Given([f64; 4]),
+}
+
+/// A validated `[contact]` case in SI.
+pub struct ContactCase {
+    pub title: Option<String>,
+    pub gap: GapKind,
+    pub load: LoadSpec,
+    pub materials: MaterialPair,
+    pub body: HalfSpace,
+    pub nx: usize,
+    pub ny: usize,
+    pub extent: Extent,
+    pub problem: Problem,
+    pub normal_options: NormalOptions,
+    pub tangential_options: TangentialOptions,
+}
+
+fn choice<T: Copy>(case: &CaseFile, key: &str, value: &str, options: &[(&str, T)]) -> Result<T> {
+    let v = value.trim().to_ascii_lowercase();
+    match options.iter().find(|o| o.0 == v) {
+        Some(o) => Ok(o.1),
+        None => bail!(
+            "{}: \"{v}\" is not one of {}",
+            case.at("contact", key),
+            options
+                .iter()
+                .map(|o| format!("\"{}\"", o.0))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
+}
+
+/// Reads and validates `[contact]` with the sections its gap needs.
+pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
+    let Some(c) = case.raw.contact.as_ref() else {
+        bail!("{}: no [contact] section (see docs/case-files.md)", case.path.display());
+    };
+    if case.raw.creep.is_some() || case.raw.patch.is_some() {
+        bail!(
+            "{}: [creep] and [patch] are not used by `wheelrail contact`; remove them (or run `wheelrail creep`)",
+            case.path.display()
+        );
+    }
+    #[derive(Clone, Copy, PartialEq)]
+    enum Kind {
+        Hertz,
+        Example2,
+        Profiles,
+    }
+    let kind = match &c.gap {
+        Some(g) => choice(
+            case,
+            "gap",
+            g,
+            &[
+                ("hertz", Kind::Hertz),
+                ("moas_example2", Kind::Example2),
+                ("profiles", Kind::Profiles),
+            ],
+        )?,
+        None if case.raw.hertz.is_some() => Kind::Hertz,
+        None => bail!(
+            "{}: give the gap: \"hertz\" (with [hertz]), \"moas_example2\" (with [contact.moas_example2]) or \"profiles\" (with [wheelset], [track], [contact.profiles])",
+            case.at("contact", "gap")
+        ),
+    };
+    // sections that the chosen gap would ignore are errors
+    for (section, given, needs) in [
+        ("hertz", case.raw.hertz.is_some(), Kind::Hertz),
+        ("contact.moas_example2", c.moas_example2.is_some(), Kind::Example2),
+        ("contact.profiles", c.profiles.is_some(), Kind::Profiles),
+        ("wheelset", case.raw.wheelset.is_some(), Kind::Profiles),
+        ("track", case.raw.track.is_some(), Kind::Profiles),
+        ("geometry", case.raw.geometry.is_some(), Kind::Profiles),
+    ] {
+        if given && kind != needs {
+            bail!(
+                "{}: [{section}] is given but not used by this gap; remove it or set the gap that uses it",
+                case.at("contact", "gap")
+            );
+        }
+    }
+    let materials = case.materials()?;
+    let body = HalfSpace::from_materials(&materials);
+    let load_from_contact = || -> Result<LoadSpec> {
+        match (&c.normal_load, &c.approach) {
+            (Some(n), None) => Ok(LoadSpec::Load(case.positive(
+                "contact",
+                "normal_load",
+                n,
+                Dimension::Force,
+            )?)),
+            (None, Some(d)) => Ok(LoadSpec::Approach(case.positive(
+                "contact",
+                "approach",
+                d,
+                Dimension::Length,
+            )?)),
+            (Some(_), Some(_)) => bail!(
+                "{}: give normal_load or approach, not both",
+                case.at("contact", "normal_load / approach")
+            ),
+            (None, None) => bail!("{}: give normal_load (or approach)", case.at("contact", "normal_load")),
+        }
+    };
+    let (gap, load) = match kind {
+        Kind::Hertz => {
+            if case.raw.hertz.is_none() {
+                bail!(
+                    "{}: the \"hertz\" gap needs a [hertz] section",
+                    case.at("contact", "gap")
+                );
+            }
+            for (key, given) in [
+                ("normal_load", c.normal_load.is_some()),
+                ("approach", c.approach.is_some()),
+            ] {
+                if given {
+                    bail!(
+                        "{}: the \"hertz\" gap takes its load from [hertz] normal_load; remove this key",
+                        case.at("contact", key)
+                    );
+                }
+            }
+            let hc = hertz::load_case(case)?;
+            let solution = HertzSolution::solve(&hc.geometry, hc.normal_load, &hc.materials)
+                .with_context(|| case.at("hertz", hc.geometry_keys))?;
+            (
+                GapKind::Hertz {
+                    geometry: hc.geometry,
+                    solution,
+                },
+                LoadSpec::Load(hc.normal_load),
+            )
+        }
+        Kind::Example2 => {
+            let Some(e) = c.moas_example2.as_ref() else {
+                bail!(
+                    "{}: the \"moas_example2\" gap needs [contact.moas_example2] (r1, r1p_negative_y, r1p_positive_y, r2p)",
+                    case.at("contact", "gap")
+                );
+            };
+            let radius = |key: &str, raw: &RawQuantity| -> Result<f64> {
+                let v = case.quantity("contact.moas_example2", key, raw, Dimension::Length)?;
+                if v.is_nan() || v <= 0.0 {
+                    bail!(
+                        "{}: a convex radius > 0 is expected (inf for flat), got {v} m",
+                        case.at("contact.moas_example2", key)
+                    );
+                }
+                Ok(v)
+            };
+            let gap = GapKind::Example2 {
+                r1: radius("r1", &e.r1)?,
+                r1p_negative_y: radius("r1p_negative_y", &e.r1p_negative_y)?,
+                r1p_positive_y: radius("r1p_positive_y", &e.r1p_positive_y)?,
+                r2p: radius("r2p", &e.r2p)?,
+            };
+            if let GapKind::Example2 {
+                r1,
+                r1p_negative_y,
+                r1p_positive_y,
+                r2p,
+            } = gap
+            {
+                if r1.is_infinite()
+                    || (r2p.is_infinite() && (r1p_negative_y.is_infinite() || r1p_positive_y.is_infinite()))
+                {
+                    bail!(
+                        "{}: with these radii one direction is flat on one side: the contact is unbounded",
+                        case.at("contact.moas_example2", "r1 / r1p_negative_y / r1p_positive_y / r2p")
+                    );
+                }
+            }
+            (gap, load_from_contact()?)
+        }
+        Kind::Profiles => {
+            let Some(p) = c.profiles.as_ref() else {
+                bail!(
+                    "{}: the \"profiles\" gap needs [contact.profiles] (shift, side)",
+                    case.at("contact", "gap")
+                );
+            };
+            let g = geometry::load_case(case)?;
+            let solver =
+                ContactSolver::new(&g.wheelset, &g.track, g.search.clone()).context("setting up the contact search")?;
+            let shift = case.quantity("contact.profiles", "shift", &p.shift, Dimension::Length)?;
+            if !(shift.is_finite() && shift.abs() < 0.1) {
+                bail!(
+                    "{}: a lateral shift within ±100 mm is expected, got {shift} m",
+                    case.at("contact.profiles", "shift")
+                );
+            }
+            let side = match p.side.trim().to_ascii_lowercase().as_str() {
+                "left" => Side::Left,
+                "right" => Side::Right,
+                other => bail!(
+                    "{}: \"{other}\" is not \"left\" or \"right\"",
+                    case.at("contact.profiles", "side")
+                ),
+            };
+            let mut options = GapOptions::default();
+            if let Some(w) = &p.half_width {
+                options.half_width = case.positive("contact.profiles", "half_width", w, Dimension::Length)?;
+            }
+            if let Some(n) = p.samples {
+                if !(3..=100_001).contains(&n) {
+                    bail!(
+                        "{}: expected 3 … 100001 samples, got {n}",
+                        case.at("contact.profiles", "samples")
+                    );
+                }
+                options.samples = n;
+            }
+            if let Some(m) = &p.max_gap {
+                options.max_gap = case.positive("contact.profiles", "max_gap", m, Dimension::Length)?;
+            }
+            let surfaces = gap_surfaces(&solver, shift, side, &options)
+                .with_context(|| case.at("contact.profiles", "shift / side"))?;
+            (GapKind::Profiles { surfaces, shift, side }, load_from_contact()?)
+        }
+    };
+    // the grid
+    let raw_grid = c.grid.as_ref();
+    let count = |key: &str, v: Option<usize>| -> Result<usize> {
+        let n = v.unwrap_or(DEFAULT_GRID);
+        if !(4..=1024).contains(&n) {
+            bail!("{}: expected 4 … 1024 elements, got {n}", case.at("contact.grid", key));
+        }
+        Ok(n)
+    };
+    let nx = count("nx", raw_grid.and_then(|g| g.nx))?;
+    let ny = count("ny", raw_grid.and_then(|g| g.ny))?;
+    if nx * ny > MAX_ELEMENTS {
+        bail!(
+            "{}: {nx} × {ny} = {} elements is more than the {MAX_ELEMENTS} (512 × 512) accepted",
+            case.at("contact.grid", "nx / ny"),
+            nx * ny
+        );
+    }
+    let extent = match raw_grid {
+        Some(g) if g.x_min.is_some() || g.x_max.is_some() || g.y_min.is_some() || g.y_max.is_some() => {
+            if g.margin.is_some() {
+                bail!(
+                    "{}: margin sizes the automatic extent; with x_min … y_max given it would be ignored",
+                    case.at("contact.grid", "margin")
+                );
+            }
+            let mut v = [0.0; 4];
+            for (k, (key, raw)) in [
+                ("x_min", &g.x_min),
+                ("x_max", &g.x_max),
+                ("y_min", &g.y_min),
+                ("y_max", &g.y_max),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                let Some(raw) = raw else {
+                    bail!(
+                        "{}: give all four of x_min, x_max, y_min, y_max (or none, for the automatic extent)",
+                        case.at("contact.grid", key)
+                    );
+                };
+                v[k] = case.quantity("contact.grid", key, raw, Dimension::Length)?;
+                if !v[k].is_finite() {
+                    bail!("{}: must be finite", case.at("contact.grid", key));
+                }
+            }
+            if v[1] <= v[0] || v[3] <= v[2] {
+                bail!(
+                    "{}: need x_min < x_max and y_min < y_max, got [{}, {}] × [{}, {}] m",
+                    case.at("contact.grid", "x_min / x_max / y_min / y_max"),
+                    v[0],
+                    v[1],
+                    v[2],
+                    v[3]
+                );
+            }
+            Extent::Given(v)
+        }
+        _ => {
+            let margin = case.optional(
+                "contact.grid",
+                "margin",
+                &raw_grid.and_then(|g| g.margin.clone()),
+                Dimension::Dimensionless,
+                DEFAULT_MARGIN,
+            )?;
+            if !(0.02..=3.0).contains(&margin) {
+                bail!(
+                    "{}: expected 0.02 … 3 (a fraction of the patch's half-size), got {margin}",
+                    case.at("contact.grid", "margin")
+                );
+            }
+            Extent::Auto { margin }
+        }
+    };
+    // the problem
+    let problem_name = c.problem.as_deref().unwrap_or("normal");
+    let problem = choice(
+        case,
+        "problem",
+        problem_name,
+        &[("normal", 0u8), ("rolling", 1), ("shift", 2)],
+    )?;
+    let unused = |keys: &[(&str, bool)], why: &str| -> Result<()> {
+        for (key, given) in keys {
+            if *given {
+                bail!("{}: {why}; remove it", case.at("contact", key));
+            }
+        }
+        Ok(())
+    };
+    let creep_keys = [
+        ("xi", c.xi.is_some()),
+        ("eta", c.eta.is_some()),
+        ("phi", c.phi.is_some()),
+    ];
+    let shift_keys = [
+        ("shift_x", c.shift_x.is_some()),
+        ("shift_y", c.shift_y.is_some()),
+        ("rotation", c.rotation.is_some()),
+        ("force_x", c.force_x.is_some()),
+        ("force_y", c.force_y.is_some()),
+    ];
+    let friction = || -> Result<f64> {
+        let Some(raw) = &c.friction else {
+            bail!(
+                "{}: the {problem_name} problem needs the friction coefficient",
+                case.at("contact", "friction")
+            );
+        };
+        let mu = case.positive("contact", "friction", raw, Dimension::Dimensionless)?;
+        if mu > 5.0 {
+            bail!(
+                "{}: μ = {mu} is not a friction coefficient of metals (expected 0 < μ ≤ 5)",
+                case.at("contact", "friction")
+            );
+        }
+        Ok(mu)
+    };
+    let problem = match problem {
+        0 => {
+            unused(&creep_keys, "the normal problem has no creepage")?;
+            unused(&shift_keys, "the normal problem has no tangential shift")?;
+            unused(
+                &[("friction", c.friction.is_some())],
+                "the normal problem has no friction",
+            )?;
+            Problem::Normal
+        }
+        1 => {
+            unused(&shift_keys, "steady rolling is driven by the creepages xi, eta, phi")?;
+            let d = |key: &str, raw: &Option<RawQuantity>, dim: Dimension, limit: f64| -> Result<f64> {
+                let v = case.optional("contact", key, raw, dim, 0.0)?;
+                if !(v.is_finite() && v.abs() <= limit) {
+                    bail!("{}: |{v}| is beyond the accepted {limit:e}", case.at("contact", key));
+                }
+                Ok(v)
+            };
+            Problem::Rolling {
+                friction: friction()?,
+                creepage: Creepage::new(
+                    d("xi", &c.xi, Dimension::Dimensionless, MAX_CREEPAGE)?,
+                    d("eta", &c.eta, Dimension::Dimensionless, MAX_CREEPAGE)?,
+                    d("phi", &c.phi, Dimension::InverseLength, MAX_SPIN_CREEPAGE)?,
+                ),
+            }
+        }
+        _ => {
+            unused(
+                &creep_keys,
+                "the transient shift is driven by shift_x/shift_y/rotation or force_x/force_y",
+            )?;
+            let mu = friction()?;
+            let rigid_given = c.shift_x.is_some() || c.shift_y.is_some() || c.rotation.is_some();
+            let target = match (rigid_given, &c.force_x, &c.force_y) {
+                (true, None, None) => {
+                    let q = |key: &str, raw: &Option<RawQuantity>, dim| -> Result<f64> {
+                        let v = case.optional("contact", key, raw, dim, 0.0)?;
+                        if !(v.is_finite() && v.abs() < 1.0) {
+                            bail!("{}: expected a small finite value, got {v}", case.at("contact", key));
+                        }
+                        Ok(v)
+                    };
+                    ShiftTarget::Rigid(RigidShift {
+                        sx: q("shift_x", &c.shift_x, Dimension::Length)?,
+                        sy: q("shift_y", &c.shift_y, Dimension::Length)?,
+                        rotation: q("rotation", &c.rotation, Dimension::Angle)?,
+                    })
+                }
+                (false, Some(f), None) => {
+                    ShiftTarget::ForceX(case.quantity("contact", "force_x", f, Dimension::Force)?)
+                }
+                (false, None, Some(f)) => {
+                    ShiftTarget::ForceY(case.quantity("contact", "force_y", f, Dimension::Force)?)
+                }
+                (false, None, None) => bail!(
+                    "{}: the shift problem needs shift_x / shift_y / rotation, or one of force_x, force_y",
+                    case.at("contact", "shift_x")
+                ),
+                _ => bail!(
+                    "{}: give either the rigid shift (shift_x, shift_y, rotation) or one force (force_x or force_y)",
+                    case.at("contact", "shift_x / force_x / force_y")
+                ),
+            };
+            if let ShiftTarget::ForceX(f) | ShiftTarget::ForceY(f) = target {
+                let key = if matches!(target, ShiftTarget::ForceX(_)) {
+                    "force_x"
+                } else {
+                    "force_y"
+                };
+                if !f.is_finite() || f == 0.0 {
+                    bail!(
+                        "{}: a non-zero finite force is expected, got {f} N",
+                        case.at("contact", key)
+                    );
+                }
+                if let LoadSpec::Load(n) = load {
+                    if f.abs() >= mu * n {
+                        bail!(
+                            "{}: |{f}| N is not below μN = {} N: the bodies would slide",
+                            case.at("contact", key),
+                            mu * n
+                        );
+                    }
+                }
+            }
+            Problem::Shift { friction: mu, target }
+        }
+    };
+    let mut normal_options = NormalOptions::default();
+    let mut tangential_options = TangentialOptions::default();
+    if let Some(s) = &c.solver {
+        if let Some(t) = s.tolerance {
+            if !(t > 0.0 && t < 0.1) {
+                bail!(
+                    "{}: expected 0 < tolerance < 0.1, got {t}",
+                    case.at("contact.solver", "tolerance")
+                );
+            }
+            normal_options.tolerance = t;
+            tangential_options.tolerance = t;
+        }
+        if let Some(m) = s.max_iterations {
+            if !(1..=100_000).contains(&m) {
+                bail!(
+                    "{}: expected 1 … 100000, got {m}",
+                    case.at("contact.solver", "max_iterations")
+                );
+            }
+            normal_options.max_iterations = m;
+            tangential_options.max_newton = m;
+        }
+    }
+    Ok(ContactCase {
+        title: case.raw.title.clone(),
+        gap,
+        load,
+        materials,
+        body,
+        nx,
+        ny,
+        extent,
+        problem,
+        normal_options,
+        tangential_options,
+    })
+}
+
+pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
+    let file = CaseFile::load(path)?;
+    let case = load_case(&file)?;
+    let n_patches = match &case.gap {
+        GapKind::Profiles { surfaces, .. } => surfaces.len(),
+        _ => 1,
+    };
+    let bar = if case.nx * case.ny * n_patches >= PROGRESS_ELEMENTS {
+        let b = indicatif::ProgressBar::new_spinner().with_message(format!(
+            "solving {} patch(es) on {}×{} elements",
+            n_patches, case.nx, case.ny
+        ));
+        b.enable_steady_tick(std::time::Duration::from_millis(120));
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let results = solve(&case).with_context(|| file.path.display().to_string())?;
+    bar.finish_and_clear();
+    let files = output::outputs(&case, &results)?;
+    let dir = common.out_dir(&path.to_string_lossy());
+    files.write_and_tell(&dir, common.json)?;
+    let all: Vec<PatchTotals> = results.iter().map(|r| totals(&case, r)).collect();
+    if common.json {
+        if matches!(case.gap, GapKind::Profiles { .. }) {
+            say(serde_json::to_string_pretty(&all)?);
+        } else {
+            say(serde_json::to_string_pretty(&all[0])?);
+        }
+        return Ok(());
+    }
+    if let Some(t) = &case.title {
+        say(t);
+    }
+    say(format!(
+        "G = {:.4e} Pa, ν = {:.4} (combined; coupling K = {:.2e} dropped)",
+        case.body.shear_modulus, case.body.poisson_ratio, case.body.coupling
+    ));
+    for t in &all {
+        say(format!("{} ({} problem):", t.label, t.problem));
+        say(format!(
+            "  grid {}×{} over x [{:.4}, {:.4}] mm, y [{:.4}, {:.4}] mm; {} elements in contact",
+            t.nx,
+            t.ny,
+            t.x_min * 1e3,
+            t.x_max * 1e3,
+            t.y_min * 1e3,
+            t.y_max * 1e3,
+            t.n_contact
+        ));
+        say(format!(
+            "  N = {:.6e} N, approach = {:.6e} m, area = {:.6e} m², p_max = {:.6e} Pa, Hertz-equivalent semi-axes {:.4} × {:.4} mm",
+            t.n,
+            t.approach,
+            t.area,
+            t.p_max,
+            t.a_moment * 1e3,
+            t.b_moment * 1e3
+        ));
+        if t.problem != "normal" {
+            say(format!(
+                "  Fx = {:.6e} N, Fy = {:.6e} N, Mz = {:.6e} N·m on the wheel; |F|/(μN) = {:.4}; stick {} / slip {} elements",
+                t.fx,
+                t.fy,
+                t.mz,
+                t.fx.hypot(t.fy) / (t.friction.unwrap_or(1.0) * t.n).max(f64::MIN_POSITIVE),
+                t.n_stick.unwrap_or(0),
+                t.n_slip.unwrap_or(0)
+            ));
+        }
+        say(format!(
+            "  iterations: {} normal, {} tangential",
+            t.iterations_normal, t.iterations_tangential
+        ));
+    }
+    Ok(())
+}

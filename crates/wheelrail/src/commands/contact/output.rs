@@ -1,0 +1,451 @@
+//! The outputs of a contact case: the totals of each patch (`--json`),
+//! `grid.csv` and the SVG heat maps of pressure and traction.
+
+use super::patch::{NormalPatch, PatchResult, Shape, SurfaceInfo};
+use super::{ContactCase, Problem};
+use crate::output::{format_number, Outputs};
+use anyhow::{anyhow, Result};
+use serde::Serialize;
+use wheelrail_contact::creep::Creepage;
+use wheelrail_contact::exact::tangential::{ElementState, TangentialSolution};
+use wheelrail_contact::exact::Grid;
+
+/// The totals of one patch, as `--json` prints them (SI; forces on the wheel).
+#[derive(Clone, Debug, Serialize)]
+pub struct PatchTotals {
+    /// what the patch is
+    pub label: String,
+    /// "normal", "rolling" or "shift"
+    pub problem: String,
+    /// Fx \[N\] on the wheel (0 for the normal problem)
+    pub fx: f64,
+    /// Fy \[N\] on the wheel
+    pub fy: f64,
+    /// Mz [N·m] on the wheel about the grid origin and the normal
+    pub mz: f64,
+    /// N \[N\]: normal load of the patch
+    pub n: f64,
+    /// contact area \[m²\]
+    pub area: f64,
+    /// largest element pressure \[Pa\]
+    pub p_max: f64,
+    /// elements of the grid, nx · ny
+    pub n_elements: usize,
+    /// iterations of the final solves: normal CG + tangential Newton
+    pub iterations: usize,
+    /// normal CG iterations
+    pub iterations_normal: usize,
+    /// tangential Newton iterations (0 for the normal problem)
+    pub iterations_tangential: usize,
+    /// approach δ \[m\]
+    pub approach: f64,
+    /// elements in contact
+    pub n_contact: usize,
+    /// elements in stick (tangential problems)
+    pub n_stick: Option<usize>,
+    /// elements in slip (tangential problems)
+    pub n_slip: Option<usize>,
+    /// √(5 Σp(x−x̄)²/Σp) \[m\]: the Hertz-equivalent semi-axis along x (exactly a for a Hertz pressure)
+    pub a_moment: f64,
+    /// the same along y \[m\]
+    pub b_moment: f64,
+    /// load centroid x̄, ȳ \[m\]
+    pub x_centroid: f64,
+    pub y_centroid: f64,
+    /// grid: nx, ny and the potential contact area \[m\]
+    pub nx: usize,
+    pub ny: usize,
+    pub x_min: f64,
+    pub x_max: f64,
+    pub y_min: f64,
+    pub y_max: f64,
+    /// μ (tangential problems)
+    pub friction: Option<f64>,
+    /// the creepages (rolling)
+    pub creepage: Option<Creepage>,
+    /// the rigid shift sx, sy \[m\] and rotation \[rad\] (transient shift)
+    pub shift: Option<[f64; 3]>,
+    /// final residuals of the normal and tangential solvers [-]
+    pub residual_normal: f64,
+    pub residual_tangential: Option<f64>,
+    /// where the patch sits (profiles gap)
+    pub surface: Option<SurfaceInfo>,
+}
+
+/// The totals of a solved patch.
+pub fn totals(case: &ContactCase, r: &PatchResult) -> PatchTotals {
+    let (friction, creepage) = match case.problem {
+        Problem::Normal => (None, None),
+        Problem::Rolling { friction, creepage } => (Some(friction), Some(creepage)),
+        Problem::Shift { friction, .. } => (Some(friction), None),
+    };
+    let t = r.tangential.as_ref();
+    let (grid, n) = match &r.normal {
+        Some(p) => (Some(p.grid), Some(&p.normal)),
+        None => (None, None),
+    };
+    let (mut sp, mut sx, mut sy) = (0.0, 0.0, 0.0);
+    if let (Some(g), Some(n)) = (grid, n) {
+        for j in 0..g.ny {
+            for i in 0..g.nx {
+                let p = n.pressure[g.index(i, j)];
+                sp += p;
+                sx += p * g.x(i);
+                sy += p * g.y(j);
+            }
+        }
+    }
+    let (xc, yc) = if sp > 0.0 { (sx / sp, sy / sp) } else { (0.0, 0.0) };
+    let (mut mxx, mut myy) = (0.0, 0.0);
+    if let (Some(g), Some(n)) = (grid, n) {
+        for j in 0..g.ny {
+            for i in 0..g.nx {
+                let p = n.pressure[g.index(i, j)];
+                mxx += p * (g.x(i) - xc).powi(2);
+                myy += p * (g.y(j) - yc).powi(2);
+            }
+        }
+    }
+    let moment = |m: f64| if sp > 0.0 { (5.0 * m / sp).sqrt() } else { 0.0 };
+    let z = |v: f64| v + 0.0;
+    PatchTotals {
+        label: r.spec.label.clone(),
+        problem: case.problem.name().into(),
+        fx: z(t.map_or(0.0, |t| t.fx)),
+        fy: z(t.map_or(0.0, |t| t.fy)),
+        mz: z(t.map_or(0.0, |t| t.mz)),
+        n: n.map_or(0.0, |n| n.load),
+        area: n.map_or(0.0, |n| n.area),
+        p_max: n.map_or(0.0, |n| n.p_max),
+        n_elements: grid.map_or(0, |g| g.len()),
+        iterations: n.map_or(0, |n| n.iterations) + t.map_or(0, |t| t.iterations),
+        iterations_normal: n.map_or(0, |n| n.iterations),
+        iterations_tangential: t.map_or(0, |t| t.iterations),
+        approach: n.map_or(0.0, |n| n.approach),
+        n_contact: n.map_or(0, |n| n.n_contact),
+        n_stick: t.map(|t| t.n_stick()),
+        n_slip: t.map(|t| t.n_slip()),
+        a_moment: moment(mxx),
+        b_moment: moment(myy),
+        x_centroid: z(xc),
+        y_centroid: z(yc),
+        nx: grid.map_or(case.nx, |g| g.nx),
+        ny: grid.map_or(case.ny, |g| g.ny),
+        x_min: grid.map_or(0.0, |g| g.x_min),
+        x_max: grid.map_or(0.0, |g| g.x_min + g.nx as f64 * g.dx),
+        y_min: grid.map_or(0.0, |g| g.y_min),
+        y_max: grid.map_or(0.0, |g| g.y_min + g.ny as f64 * g.dy),
+        friction,
+        creepage,
+        shift: r.shift.map(|s| [s.sx, s.sy, s.rotation]),
+        residual_normal: n.map_or(0.0, |n| n.residual),
+        residual_tangential: t.map(|t| t.residual),
+        surface: r.spec.surface.clone(),
+    }
+}
+
+/// The state of element k: "exterior", "contact" (normal problem), "stick" or "slip".
+fn state_name(p: &NormalPatch, t: Option<&TangentialSolution>, k: usize) -> &'static str {
+    match t.map(|t| t.state[k]) {
+        Some(ElementState::Stick) => "stick",
+        Some(ElementState::Slip) => "slip",
+        Some(ElementState::Exterior) => "exterior",
+        None if p.normal.pressure[k] > 0.0 => "contact",
+        None => "exterior",
+    }
+}
+
+/// `grid.csv`: one row per element of every patch.
+pub fn grid_csv(results: &[PatchResult]) -> Result<String> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record([
+        "patch", "i", "j", "x_m", "y_m", "h_m", "p_pa", "tx_pa", "ty_pa", "state",
+    ])?;
+    for (n, r) in results.iter().enumerate() {
+        let Some(p) = &r.normal else { continue };
+        let g = &p.grid;
+        let t = r.tangential.as_ref();
+        for j in 0..g.ny {
+            for i in 0..g.nx {
+                let k = g.index(i, j);
+                w.write_record([
+                    (n + 1).to_string(),
+                    i.to_string(),
+                    j.to_string(),
+                    format_number(g.x(i)),
+                    format_number(g.y(j)),
+                    format_number(p.gap[k]),
+                    format_number(p.normal.pressure[k]),
+                    format_number(t.map_or(0.0, |t| t.tx[k]) + 0.0),
+                    format_number(t.map_or(0.0, |t| t.ty[k]) + 0.0),
+                    state_name(p, t, k).into(),
+                ])?;
+            }
+        }
+    }
+    Ok(String::from_utf8(w.into_inner().map_err(|e| anyhow!("{e}"))?)?)
+}
+
+/// The outline of a set of grid elements: the element edges between a
+/// member and a non-member (or the grid's border) \[m\].
+pub fn cell_outline(g: &Grid, member: &dyn Fn(usize) -> bool) -> Vec<[(f64, f64); 2]> {
+    let mut segs = Vec::new();
+    let inside = |i: isize, j: isize| -> bool {
+        i >= 0 && j >= 0 && (i as usize) < g.nx && (j as usize) < g.ny && member(g.index(i as usize, j as usize))
+    };
+    for j in 0..g.ny as isize {
+        for i in 0..g.nx as isize {
+            if !inside(i, j) {
+                continue;
+            }
+            let (x0, x1) = (g.x_min + i as f64 * g.dx, g.x_min + (i + 1) as f64 * g.dx);
+            let (y0, y1) = (g.y_min + j as f64 * g.dy, g.y_min + (j + 1) as f64 * g.dy);
+            if !inside(i - 1, j) {
+                segs.push([(x0, y0), (x0, y1)]);
+            }
+            if !inside(i + 1, j) {
+                segs.push([(x1, y0), (x1, y1)]);
+            }
+            if !inside(i, j - 1) {
+                segs.push([(x0, y0), (x1, y0)]);
+            }
+            if !inside(i, j + 1) {
+                segs.push([(x0, y1), (x1, y1)]);
+            }
+        }
+    }
+    segs
+}
+
+/// An outline drawn over a heat map.
+pub struct Outline {
+    pub segments: Vec<[(f64, f64); 2]>,
+    pub color: plotters::style::RGBColor,
+    pub width: u32,
+}
+
+/// A heat map (viridis) of `values` on the elements of `g` \[in the unit of
+/// `unit`, after dividing by `scale`\]; elements with a value ≤ 0 or NaN are
+/// left white. Optional outlines, and an ellipse (a, b, centre) drawn grey.
+#[allow(clippy::too_many_arguments)]
+pub fn heat_map_svg(
+    g: &Grid,
+    values: &[f64],
+    scale: f64,
+    unit: &str,
+    title: &str,
+    caption: &str,
+    outlines: &[Outline],
+    ellipse: Option<(f64, f64)>,
+) -> Result<String> {
+    use plotters::prelude::*;
+    use plotters::style::colors::colormaps::ViridisRGB;
+    let vmax = values.iter().copied().filter(|v| v.is_finite()).fold(0.0_f64, f64::max) / scale;
+    let mm = 1e3;
+    let (x0, x1) = (g.x_min, g.x_min + g.nx as f64 * g.dx);
+    let (y0, y1) = (g.y_min, g.y_min + g.ny as f64 * g.dy);
+    let (mut bx, mut by) = ((x0, x1), (y0, y1));
+    if let Some((a, b)) = ellipse {
+        bx = (bx.0.min(-a), bx.1.max(a));
+        by = (by.0.min(-b), by.1.max(b));
+    }
+    let pad = |r: (f64, f64)| {
+        let d = 0.03 * (r.1 - r.0);
+        ((r.0 - d) * mm, (r.1 + d) * mm)
+    };
+    let (px, py) = (pad(bx), pad(by));
+    let width = 900u32;
+    let plot_w = 640.0;
+    let height = ((plot_w * (py.1 - py.0) / (px.1 - px.0)).clamp(220.0, 900.0) + 150.0) as u32;
+    let mut svg = String::new();
+    {
+        let e = |e: DrawingAreaErrorKind<std::io::Error>| anyhow!("plot: {e:?}");
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(e)?;
+        let root = root.titled(title, ("sans-serif", 17)).map_err(e)?;
+        let (left, right) = root.split_horizontally(width - 140);
+        let mut chart = ChartBuilder::on(&left)
+            .caption(caption, ("sans-serif", 13))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(px.0..px.1, py.0..py.1)
+            .map_err(e)?;
+        chart
+            .configure_mesh()
+            .x_desc("x [mm] (rolling direction)")
+            .y_desc("y [mm] (lateral)")
+            .label_style(("sans-serif", 12))
+            .draw()
+            .map_err(e)?;
+        let cells = (0..g.ny).flat_map(|j| {
+            (0..g.nx).filter_map(move |i| {
+                let v = values[g.index(i, j)] / scale;
+                if v.is_nan() || v <= 0.0 {
+                    return None;
+                }
+                let t = if vmax > 0.0 { v / vmax } else { 0.0 };
+                let (cx, cy) = (g.x(i), g.y(j));
+                Some(Rectangle::new(
+                    [
+                        ((cx - 0.5 * g.dx) * mm, (cy - 0.5 * g.dy) * mm),
+                        ((cx + 0.5 * g.dx) * mm, (cy + 0.5 * g.dy) * mm),
+                    ],
+                    ViridisRGB::get_color(t).filled(),
+                ))
+            })
+        });
+        chart.draw_series(cells).map_err(e)?;
+        if let Some((a, b)) = ellipse {
+            let pts: Vec<(f64, f64)> = (0..=200)
+                .map(|k| {
+                    let t = std::f64::consts::TAU * k as f64 / 200.0;
+                    (a * t.cos() * mm, b * t.sin() * mm)
+                })
+                .collect();
+            chart
+                .draw_series(LineSeries::new(pts, RGBColor(230, 60, 60).stroke_width(2)))
+                .map_err(e)?;
+        }
+        for o in outlines {
+            let style = o.color.stroke_width(o.width);
+            chart
+                .draw_series(
+                    o.segments
+                        .iter()
+                        .map(|[p, q]| PathElement::new(vec![(p.0 * mm, p.1 * mm), (q.0 * mm, q.1 * mm)], style)),
+                )
+                .map_err(e)?;
+        }
+        let top = vmax.max(1e-12);
+        let mut bar = ChartBuilder::on(&right)
+            .margin(12)
+            .margin_top(60)
+            .y_label_area_size(55)
+            .x_label_area_size(20)
+            .build_cartesian_2d(0.0..1.0, 0.0..top)
+            .map_err(e)?;
+        bar.configure_mesh()
+            .disable_x_mesh()
+            .disable_x_axis()
+            .y_desc(unit)
+            .label_style(("sans-serif", 12))
+            .draw()
+            .map_err(e)?;
+        let n = 100;
+        bar.draw_series((0..n).map(|k| {
+            let (t0, t1) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
+            Rectangle::new(
+                [(0.0, t0 * top), (1.0, t1 * top)],
+                ViridisRGB::get_color(0.5 * (t0 + t1)).filled(),
+            )
+        }))
+        .map_err(e)?;
+        root.present().map_err(|err| anyhow!("plot: {err}"))?;
+    }
+    Ok(svg)
+}
+
+/// The contact-area outline (white) and, for a tangential problem, the stick outline (black).
+pub fn outlines(p: &NormalPatch, t: Option<&TangentialSolution>) -> Vec<Outline> {
+    let mut v = vec![Outline {
+        segments: cell_outline(&p.grid, &|k| p.normal.pressure[k] > 0.0),
+        color: plotters::style::RGBColor(120, 120, 120),
+        width: 1,
+    }];
+    if let Some(t) = t {
+        v.push(Outline {
+            segments: cell_outline(&p.grid, &|k| t.state[k] == ElementState::Stick),
+            color: plotters::style::RGBColor(0, 0, 0),
+            width: 2,
+        });
+    }
+    v
+}
+
+/// The pressure map of one patch.
+pub fn pressure_svg(
+    p: &NormalPatch,
+    t: Option<&TangentialSolution>,
+    title: &str,
+    ellipse: Option<(f64, f64)>,
+) -> Result<String> {
+    let n = &p.normal;
+    let caption = format!(
+        "colour: p (max {:.1} MPa); N = {:.4e} N, area {:.4} mm², {} of {}×{} elements in contact{}",
+        n.p_max / 1e6,
+        n.load,
+        n.area * 1e6,
+        n.n_contact,
+        p.grid.nx,
+        p.grid.ny,
+        if t.is_some() { "; black: stick" } else { "" }
+    );
+    heat_map_svg(
+        &p.grid,
+        &n.pressure,
+        1e6,
+        "p [MPa]",
+        title,
+        &caption,
+        &outlines(p, t),
+        ellipse,
+    )
+}
+
+/// The tangential traction map |t| of one patch with the stick region outlined.
+pub fn traction_svg(p: &NormalPatch, t: &TangentialSolution, title: &str) -> Result<String> {
+    let mag: Vec<f64> = t.tx.iter().zip(&t.ty).map(|(x, y)| x.hypot(*y)).collect();
+    let tmax = mag.iter().copied().fold(0.0_f64, f64::max);
+    let caption = format!(
+        "colour: |τ| (max {:.1} MPa); black: stick ({} elements), grey: contact area ({}); Fx = {:.4e} N, Fy = {:.4e} N, Mz = {:.4e} N·m; leading edge at +x",
+        tmax / 1e6,
+        t.n_stick(),
+        p.normal.n_contact,
+        t.fx,
+        t.fy,
+        t.mz
+    );
+    heat_map_svg(
+        &p.grid,
+        &mag,
+        1e6,
+        "|τ| [MPa]",
+        title,
+        &caption,
+        &outlines(p, Some(t)),
+        None,
+    )
+}
+
+/// All output files of a solved case, computed before anything is written.
+pub fn outputs(case: &ContactCase, results: &[PatchResult]) -> Result<Outputs> {
+    let mut files = Outputs::default();
+    files.add("grid.csv", grid_csv(results)?);
+    let several = results.len() > 1;
+    let name = case.title.as_deref().unwrap_or("exact theory");
+    for (k, r) in results.iter().enumerate() {
+        let Some(p) = &r.normal else { continue };
+        let suffix = if several { format!("_{}", k + 1) } else { String::new() };
+        let title = if several {
+            format!("{name}: {}", r.spec.label)
+        } else {
+            name.to_string()
+        };
+        let ellipse = match &r.spec.shape {
+            Shape::Hertz { a, b, .. } => Some((*a, *b)),
+            _ => None,
+        };
+        files.add(
+            format!("pressure{suffix}.svg"),
+            pressure_svg(p, r.tangential.as_ref(), &format!("{title}: pressure"), ellipse)?,
+        );
+        if let Some(t) = &r.tangential {
+            files.add(
+                format!("traction{suffix}.svg"),
+                traction_svg(p, t, &format!("{title}: tangential traction ({})", case.problem.name()))?,
+            );
+        }
+    }
+    Ok(files)
+}

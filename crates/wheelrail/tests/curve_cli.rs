@@ -1,0 +1,460 @@
+//! End-to-end tests of `wheelrail curve`: the shipped curving examples run,
+//! `--json` has the keys issue #4 specifies, converged points meet the
+//! solver's residual tolerance, bad cases exit 1 naming the file and key and
+//! write nothing, and a left-hand curve mirrors a right-hand one.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_wheelrail"))
+}
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("wheelrail-curve-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().current_dir(repo()).args(args).output().expect("run wheelrail")
+}
+
+fn json(o: &Output) -> serde_json::Value {
+    assert!(o.status.success(), "stderr: {}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).expect("stdout is one JSON document")
+}
+
+/// The solver's residual tolerance on the scaled residuals (forces / W,
+/// moments / (W a)): `NewtonOptions::default().residual_tolerance`, 1e-9.
+const RESIDUAL_TOLERANCE: f64 = 1e-9;
+
+/// A shipped example with its `[curving.sweep] points` replaced (fewer
+/// points keep the debug-build tests fast) and optionally more text
+/// substitutions; written next to a copy of nothing else: profile paths are
+/// made absolute.
+fn example_variant(dir: &Path, name: &str, points: usize, subs: &[(&str, &str)]) -> PathBuf {
+    let text = std::fs::read_to_string(repo().join("examples").join(name)).unwrap();
+    let profiles = repo().join("data/profiles");
+    let mut text = text.replace("../data/profiles", profiles.to_str().unwrap());
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let mut in_sweep = false;
+    for l in lines.iter_mut() {
+        if l.starts_with('[') {
+            in_sweep = l.trim() == "[curving.sweep]";
+        }
+        if in_sweep && l.starts_with("points") {
+            *l = format!("points = {points}");
+        }
+    }
+    text = lines.join("\n") + "\n";
+    for (a, b) in subs {
+        assert!(text.contains(a), "{a} not in {name}");
+        text = text.replacen(a, b, 1);
+    }
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+/// Every key issue #4 fixes for one point, and the rules it states: SI
+/// numbers, `kind` = flange exactly when the contact angle exceeds 45°,
+/// `two_point` when a wheel has two contacts.
+fn check_point(p: &serde_json::Value) {
+    for k in ["speed", "cant_deficiency"] {
+        assert!(p[k].is_number(), "missing {k}: {p}");
+    }
+    assert!(p["radius"].is_number() || p["radius"].is_null(), "radius: {p}");
+    for k in ["converged", "two_point"] {
+        assert!(p[k].is_boolean(), "missing {k}: {p}");
+    }
+    assert!(p["contacts"].is_array(), "contacts: {p}");
+    if !p["converged"].as_bool().unwrap() {
+        assert!(p["reason"].is_string(), "a failed point says why: {p}");
+        return;
+    }
+    for k in ["x", "yaw", "spin_change", "residual_max"] {
+        assert!(p[k].is_number(), "missing {k}: {p}");
+    }
+    assert!(p["regime"].is_string(), "regime: {p}");
+    let r = p["residual_max"].as_f64().unwrap();
+    assert!(r < RESIDUAL_TOLERANCE, "converged point above the tolerance: {r:e}");
+    let contacts = p["contacts"].as_array().unwrap();
+    assert!(contacts.len() >= 2, "one contact per wheel at least: {p}");
+    let mut per_wheel = [0, 0];
+    for c in contacts {
+        for k in ["n", "fx", "fy", "mz", "delta"] {
+            assert!(c[k].is_number(), "contact key {k}: {c}");
+        }
+        let wheel = c["wheel"].as_str().unwrap();
+        assert!(wheel == "left" || wheel == "right", "{c}");
+        per_wheel[usize::from(wheel == "right")] += 1;
+        let delta = c["delta"].as_f64().unwrap();
+        let expected = if delta > 45f64.to_radians() { "flange" } else { "tread" };
+        assert_eq!(c["kind"], expected, "{c}");
+        assert!(c["n"].as_f64().unwrap() >= 0.0, "compressive normal force: {c}");
+    }
+    assert_eq!(
+        p["two_point"].as_bool().unwrap(),
+        per_wheel.contains(&2),
+        "two_point means a wheel with two contacts: {p}"
+    );
+}
+
+/// The load case of an example, to recompute its force balance: W \[N\],
+/// φ_SE \[rad\], the curve sign s_c (+1 right-hand).
+struct Load {
+    w: f64,
+    superelevation: f64,
+    s_c: f64,
+}
+
+/// Standard gravity, the g of the case files (docs/case-files.md).
+const G: f64 = 9.80665;
+
+/// Recomputes the lateral and vertical force balance of a converged point
+/// from its printed contacts, independently of the solver's bookkeeping,
+/// with the equations of docs/curving.md (Moas 1987 eqs 3.41–3.42 / 3.47–3.48
+/// in our frames): each contact plane is tilted by ε = roll + σδ (σ = +1
+/// left, −1 right); its force on the wheelset in the track frame is
+/// F_y = Fy cos ε − N sin ε, F_z = Fy sin ε + N cos ε; then
+/// Σ F_y + s_c W φ_D = 0 and Σ F_z − (W/g)(g + V² φ_SE / R) = 0.
+/// Returns both residuals over W.
+fn force_balance(p: &serde_json::Value, load: &Load) -> [f64; 2] {
+    let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap();
+    let roll = f(p, "roll");
+    let (mut fy_sum, mut fz_sum) = (0.0, 0.0);
+    for c in p["contacts"].as_array().unwrap() {
+        let sigma = if c["wheel"] == "left" { 1.0 } else { -1.0 };
+        let eps = roll + sigma * f(c, "delta");
+        fy_sum += f(c, "fy") * eps.cos() - f(c, "n") * eps.sin();
+        fz_sum += f(c, "fy") * eps.sin() + f(c, "n") * eps.cos();
+    }
+    let (v, r) = (f(p, "speed"), p["radius"].as_f64().unwrap_or(f64::INFINITY));
+    let phi_d = v * v / (r * G) - load.superelevation;
+    assert!((phi_d - f(p, "cant_deficiency")).abs() < 1e-12, "φ_D = V²/(Rg) − φ_SE");
+    let m = load.w / G;
+    [
+        (fy_sum + load.s_c * load.w * phi_d) / load.w,
+        (fz_sum - m * (G + v * v * load.superelevation / r)) / load.w,
+    ]
+}
+
+/// Each shipped curving example runs (at its own points) and writes the CSV
+/// and the plots; every point has the specified keys; every converged point
+/// meets the residual tolerance; the CSV has one row per point.
+#[test]
+fn shipped_curving_examples_run_and_have_the_specified_keys() {
+    let d = tmp("examples");
+    // 7000 lbf = 7000 × 4.448 221 615 260 5 N (exact pound-force); 100 mm cant over 1500 mm
+    let thesis = Load {
+        w: 7000.0 * 4.448_221_615_260_5,
+        superelevation: 0.2264,
+        s_c: 1.0,
+    };
+    let mbench = Load {
+        w: 160e3,
+        superelevation: (100.0f64 / 1500.0).asin(),
+        s_c: 1.0,
+    };
+    for (name, load) in [
+        ("thesis_curving_speed.toml", &thesis),
+        ("thesis_curving_radius.toml", &thesis),
+        ("mbench_curving.toml", &mbench),
+    ] {
+        let out = d.join(name);
+        let path = repo().join("examples").join(name);
+        let v = json(&run(&[
+            "curve",
+            path.to_str().unwrap(),
+            "--json",
+            "--out",
+            out.to_str().unwrap(),
+        ]));
+        let arr = v.as_array().expect("an array, one object per point");
+        assert!(arr.len() >= 2, "{name}: a sweep");
+        arr.iter().for_each(check_point);
+        for p in arr.iter().filter(|p| p["converged"] == true) {
+            let [lateral, vertical] = force_balance(p, load);
+            assert!(
+                lateral.abs() < 1e-8 && vertical.abs() < 1e-8,
+                "{name}: force balance recomputed from the output: lateral {lateral:e}, vertical {vertical:e} (of W)"
+            );
+        }
+        let converged = arr.iter().filter(|p| p["converged"] == true).count();
+        assert!(converged > 0, "{name}: no point converged");
+        let csv = std::fs::read_to_string(out.join("curve.csv")).unwrap();
+        assert_eq!(csv.lines().count(), 1 + arr.len(), "{name}: header + one row per point");
+        let header = csv.lines().next().unwrap();
+        for col in [
+            "speed_m_s",
+            "radius_m",
+            "cant_deficiency_rad",
+            "x_m",
+            "yaw_rad",
+            "spin_change_rad_s",
+            "regime",
+            "converged",
+            "residual_max",
+            "left1_n_n",
+            "left1_fx_n",
+            "left1_fy_n",
+            "left1_mz_nm",
+            "left1_delta_rad",
+            "left_l_over_v",
+            "left_nadal_limit",
+            "left1_wear_n",
+        ] {
+            assert!(header.split(',').any(|h| h == col), "{name}: CSV column {col}");
+        }
+        assert!(!csv.contains("NaN"), "{name}: no NaN in the CSV");
+        for f in ["curve.svg", "curve_spin.svg", "curve_normal.svg", "curve_lv.svg"] {
+            assert!(out.join(f).metadata().unwrap().len() > 1000, "{name}: {f}");
+        }
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// Mirror symmetry (docs/conventions.md): the thesis wheelset and track are
+/// the same profiles on both sides, so the left-hand curve's solution is the
+/// right-hand one reflected in the x–z plane: lateral shift and yaw change
+/// sign, the spin change and the cant deficiency do not, and the wheels'
+/// normal loads swap. Tolerances: 1 µm / 1 µrad (the contact table's jumps
+/// are bisected to 1 µm) and 1e-4 relative for forces.
+#[test]
+fn left_hand_curve_mirrors_the_right_hand_one() {
+    let d = tmp("mirror");
+    let right = example_variant(&d, "thesis_curving_radius.toml", 5, &[]);
+    let text = std::fs::read_to_string(&right).unwrap();
+    let left = d.join("left.toml");
+    std::fs::write(&left, text.replace("direction = \"right\"", "direction = \"left\"")).unwrap();
+    let out = d.join("out");
+    let r = json(&run(&[
+        "curve",
+        right.to_str().unwrap(),
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    let l = json(&run(&[
+        "curve",
+        left.to_str().unwrap(),
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    let (r, l) = (r.as_array().unwrap(), l.as_array().unwrap());
+    assert_eq!(r.len(), 5);
+    let mut flange_points = 0;
+    for (a, b) in r.iter().zip(l) {
+        assert_eq!(a["converged"], true, "{a}");
+        assert_eq!(b["converged"], true, "{b}");
+        let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap();
+        assert_eq!(f(a, "cant_deficiency"), f(b, "cant_deficiency"));
+        assert!((f(a, "x") + f(b, "x")).abs() < 1e-6, "x {} vs {}", f(a, "x"), f(b, "x"));
+        assert!(
+            (f(a, "yaw") + f(b, "yaw")).abs() < 1e-6,
+            "yaw {} vs {}",
+            f(a, "yaw"),
+            f(b, "yaw")
+        );
+        let spin = f(a, "spin_change");
+        assert!(
+            (spin - f(b, "spin_change")).abs() < 1e-4 * spin.abs().max(1e-3),
+            "spin change"
+        );
+        assert_eq!(a["regime"], b["regime"]);
+        let n_of = |v: &serde_json::Value, wheel: &str| -> f64 {
+            v["contacts"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .filter(|c| c["wheel"] == wheel)
+                .map(|c| c["n"].as_f64().unwrap())
+                .sum()
+        };
+        for (wa, wb) in [("left", "right"), ("right", "left")] {
+            let (na, nb) = (n_of(a, wa), n_of(b, wb));
+            assert!((na - nb).abs() < 1e-4 * na, "{wa} {na} vs {wb} {nb}");
+        }
+        if a["regime"] == "flange" {
+            flange_points += 1;
+            // the right-hand curve flanges on the left wheel, the left-hand one on the right
+            let flange_wheel = |v: &serde_json::Value| -> String {
+                v["contacts"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .find(|c| c["kind"] == "flange")
+                    .map(|c| c["wheel"].as_str().unwrap().to_string())
+                    .unwrap()
+            };
+            assert_eq!(flange_wheel(a), "left");
+            assert_eq!(flange_wheel(b), "right");
+        }
+    }
+    assert!(flange_points > 0, "the 5-point radius sweep reaches flange contact");
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+fn fails_with(args: &[&str], needles: &[&str]) {
+    let o = run(args);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "exit status for {args:?}; stderr {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    for n in needles {
+        assert!(err.contains(n), "'{n}' not in: {err}");
+    }
+}
+
+/// Bad cases exit with status 1, name the file and the `[section] key`,
+/// and write nothing.
+#[test]
+fn bad_curving_cases_name_the_key_and_write_nothing() {
+    let d = tmp("bad");
+    let out = d.join("out");
+    let base = "thesis_curving_speed.toml";
+    for (file, subs, needles) in [
+        (
+            "typo.toml",
+            vec![("friction = 0.65", "friction = 0.65\nspede = \"75 ft/s\"")],
+            vec!["typo.toml", "spede"],
+        ),
+        (
+            "unit.toml",
+            vec![("radius = \"2500 ft\"", "radius = \"2500 ft/s\"")],
+            vec!["unit.toml", "[curving] radius", "length"],
+        ),
+        (
+            "negative.toml",
+            vec![("radius = \"2500 ft\"", "radius = \"-2500 ft\"")],
+            vec!["negative.toml", "[curving] radius", "positive"],
+        ),
+        (
+            "both_cants.toml",
+            vec![(
+                "superelevation = \"0.2264 rad\"",
+                "superelevation = \"0.2264 rad\"\ncant = \"6 in\"",
+            )],
+            vec!["both_cants.toml", "[curving] superelevation / cant"],
+        ),
+        (
+            "swept_and_fixed.toml",
+            vec![("radius = \"2500 ft\"", "radius = \"2500 ft\"\nspeed = \"75 ft/s\"")],
+            vec!["swept_and_fixed.toml", "[curving] speed", "swept"],
+        ),
+        (
+            "model.toml",
+            vec![("model = \"heuristic\"", "model = \"hueristic\"")],
+            vec!["model.toml", "[curving] model", "hueristic", "heuristic"],
+        ),
+        (
+            "variable.toml",
+            vec![("variable = \"speed\"", "variable = \"velocity\"")],
+            vec!["variable.toml", "[curving.sweep] variable", "velocity"],
+        ),
+        (
+            "ignored_fastsim.toml",
+            vec![("[curving.sweep]", "[curving.fastsim]\nnx = 10\n\n[curving.sweep]")],
+            vec!["ignored_fastsim.toml", "[curving.fastsim]", "ignored"],
+        ),
+        (
+            "load.toml",
+            vec![(
+                "axle_load = \"7000 lbf\"",
+                "axle_load = \"7000 lbf\"\nwheelset_mass = \"3 t\"",
+            )],
+            vec!["load.toml", "[curving] axle_load / wheelset_mass"],
+        ),
+        (
+            "creep_section.toml",
+            vec![("[curving]", "[creep]\nfriction = 0.3\n\n[curving]")],
+            vec!["creep_section.toml", "[creep]", "not used"],
+        ),
+    ] {
+        let path = example_variant(&d, base, 3, &subs);
+        let path2 = d.join(file);
+        std::fs::rename(&path, &path2).unwrap();
+        fails_with(
+            &["curve", path2.to_str().unwrap(), "--out", out.to_str().unwrap()],
+            &needles,
+        );
+        assert!(!out.exists(), "{file}: nothing may be written on error");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// Exit-status policy: when no point converges (here: one Newton iteration
+/// allowed, far too few from the centred start), the run exits 1 and
+/// writes nothing.
+#[test]
+fn a_run_where_no_point_converges_exits_1_and_writes_nothing() {
+    let d = tmp("none");
+    let out = d.join("out");
+    let path = example_variant(
+        &d,
+        "thesis_curving_speed.toml",
+        2,
+        &[(
+            "[curving.sweep]",
+            "[curving.solver]\nmax_iterations = 1\n\n[curving.sweep]",
+        )],
+    );
+    fails_with(
+        &["curve", path.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        &["no operating point converged"],
+    );
+    assert!(!out.exists());
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// Exit-status policy for a partial failure: a contact table that ends at
+/// 9 mm, inside the flange-contact shift (12.8 mm), cannot hold the
+/// wheelset on the sharper curves of the radius sweep. The run exits 0,
+/// warns about the table and about each failed point on stderr, and keeps
+/// the failed points in the output with `converged = false`, a reason and
+/// null numbers. The first point (R = 4000 ft) rests near x = 5 mm
+/// (pure rolling: Δr = 2 a r0 / R = 0.52 mm), inside the table.
+#[test]
+fn a_partial_failure_exits_0_with_warnings_and_keeps_the_failed_points() {
+    let d = tmp("partial");
+    let out = d.join("out");
+    let path = example_variant(
+        &d,
+        "thesis_curving_radius.toml",
+        6,
+        &[("shift_max = \"16 mm\"", "shift_max = \"9 mm\"")],
+    );
+    let o = run(&[
+        "curve",
+        path.to_str().unwrap(),
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr).to_string();
+    let v = json(&o);
+    let arr = v.as_array().unwrap();
+    assert_eq!(arr.len(), 6);
+    assert!(err.contains("[geometry] shift_max"), "{err}");
+    assert_eq!(arr[0]["converged"], true, "{}", arr[0]);
+    let failed: Vec<&serde_json::Value> = arr.iter().filter(|p| p["converged"] == false).collect();
+    assert!(
+        !failed.is_empty() && arr[5]["converged"] == false,
+        "the sharpest curve cannot be held"
+    );
+    assert_eq!(err.matches(") did not converge: ").count(), failed.len(), "{err}");
+    for p in failed {
+        check_point(p);
+        assert!(p["x"].is_null() && p["yaw"].is_null(), "{p}");
+    }
+    let csv = std::fs::read_to_string(out.join("curve.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 7);
+    assert!(!csv.contains("NaN"));
+    std::fs::remove_dir_all(&d).unwrap();
+}
