@@ -9,7 +9,7 @@ use wheelrail_contact::creep::{
 use wheelrail_contact::exact::model::{c33_small_spin, Exact, ExactGrid, GapPatch};
 use wheelrail_contact::exact::normal::{solve_normal, NormalTarget};
 use wheelrail_contact::exact::tangential::solve_rolling;
-use wheelrail_contact::exact::{HalfSpace, Influence};
+use wheelrail_contact::exact::{ExactError, Grid, HalfSpace, Influence};
 use wheelrail_contact::CreepError;
 
 /// CONTACT's example patch (data/reference/contact-fastsim-example.md).
@@ -137,7 +137,9 @@ fn other_models_reject_gap_patch() {
 /// invalid_gap_patch_is_refused — `CreepInput::validate` for gap patches.
 ///
 /// Source: the input contract: a gap of the wrong length, a NaN gap value,
-/// N ≤ 0 are errors, not NaN forces; so is a grid below 2 elements.
+/// N ≤ 0 are errors, not NaN forces; so is a grid below 2 elements; a
+/// `GapPatch` whose (public) grid has nx or ny 0 or above 1024, dx or
+/// dy ≤ 0 or NaN, or a non-finite origin is `ExactError::InvalidGrid`.
 #[test]
 fn invalid_gap_patch_is_refused() {
     let m = model();
@@ -170,6 +172,31 @@ fn invalid_gap_patch_is_refused() {
         m.forces(&input(no_load)),
         Err(CreepError::InvalidNormalLoad { .. })
     ));
+    // a grid that `Grid::new` would not build: typed errors, no panic
+    // (nx = 0 used to panic inside `Influence::new`)
+    let with_grid = |f: &dyn Fn(&mut Grid)| {
+        let mut p = good.clone();
+        f(&mut p.grid);
+        p.gap = vec![0.0; p.grid.nx.min(4096) * p.grid.ny.min(4096)];
+        input(p)
+    };
+    let bad_grids: [&dyn Fn(&mut Grid); 8] = [
+        &|g| g.nx = 0,
+        &|g| g.ny = 0,
+        &|g| g.nx = ExactGrid::MAX + 1,
+        &|g| g.dx = 0.0,
+        &|g| g.dy = -1e-4,
+        &|g| g.dx = f64::NAN,
+        &|g| g.x_min = f64::INFINITY,
+        &|g| g.y_min = f64::NAN,
+    ];
+    for (case, f) in bad_grids.iter().enumerate() {
+        let r = m.forces(&with_grid(f));
+        assert!(
+            matches!(r, Err(CreepError::Exact(ExactError::InvalidGrid { .. }))),
+            "bad grid {case}: {r:?}"
+        );
+    }
     assert!(Exact::new(1, 10).is_err());
     let bad_grid = Exact {
         grid: ExactGrid { nx: 0, ny: 10 },

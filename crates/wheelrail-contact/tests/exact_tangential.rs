@@ -187,23 +187,51 @@ fn carter2d_rolling() {
 /// case 1 (data/reference/contact-fastsim-example.md): a = 8 mm, b = 4 mm,
 /// N = 82 kN, G = 82 GPa, ν = 0.28, μ = 0.3, η = −0.000625, φ = 0.625 1/m,
 /// 44 × 44 elements over 1.1 × the ellipse's box: Fy/(μN) = −0.6074,
-/// Mz = −4.821e4 N mm.
-/// Goal: the same grid gives the same result within 3 % (Fy) and 2 % (Mz).
-/// Our first-order upwind discretisation converges to the continuum from
-/// below in |Fy| here (−0.593, −0.610, −0.615 at 44, 88, 132); CONTACT's
-/// 44 × 44 value lies between our 66 and 88 results, so its discretisation
-/// of the same theory differs in detail (not known to us).
+/// Mz = −4.821e4 N mm. CONTACT evaluates the spin part of the rigid slip at
+/// x + dx/6 (`facphi` = 1/6, default of `src/m_sinput.f90`, used in
+/// `set_tang_rhs`, `src/m_sdis.f90`, repository eve70a/CONTACT), i.e.
+/// `TangentialOptions::spin_offset = 1/6`.
+/// Goal: with spin_offset = 1/6 the same grid gives the same numbers within
+/// 1e-3 relative (the printed digits of the reference: 0.6074 ± 0.00005 is
+/// 8e-5, Mz ± 0.005 N m is 1e-4). With spin_offset = 0 (our default), the
+/// first-order difference between the two discretisations halves when the
+/// elements are halved (44² → 88²: ratio within 0.3 … 0.7; measured 0.468 for Fy, 0.401 for Mz), i.e. both
+/// converge toward the same limit.
 #[test]
 fn contact_exact_case1() {
-    let c = contact_example(44);
     let mu = 0.3;
-    let s = c.roll(mu, Creepage::new(0.0, -0.000625, 0.625));
-    let fy = s.fy / (mu * c.n);
-    let mz = s.mz;
+    let cr = Creepage::new(0.0, -0.000625, 0.625);
+    let contact = TangentialOptions {
+        spin_offset: 1.0 / 6.0,
+        ..TangentialOptions::default()
+    };
     let (fy_ref, mz_ref) = (-0.6074, -4.821e4 * 1e-3); // CONTACT fastsim.ref_out, case 1 [-], [N mm] → [N m]
-    println!("contact case 1: Fy/μN {fy} Mz {mz}");
-    assert!((fy / fy_ref - 1.0).abs() < 0.03, "Fy/μN = {fy}, CONTACT {fy_ref}");
-    assert!((mz / mz_ref - 1.0).abs() < 0.02, "Mz = {mz} N m, CONTACT {mz_ref}");
+    let mut diffs = Vec::new();
+    for n in [44, 88] {
+        let c = contact_example(n);
+        let ours = c.roll(mu, cr);
+        let theirs = solve_rolling(&c.influence, &c.normal.pressure, mu, cr, &contact).unwrap();
+        let (fy0, fy6) = (ours.fy / (mu * c.n), theirs.fy / (mu * c.n));
+        println!(
+            "contact case 1, {n}²: f = 0: Fy/μN {fy0:.5} Mz {:.4}; f = 1/6: Fy/μN {fy6:.5} Mz {:.4}",
+            ours.mz, theirs.mz
+        );
+        if n == 44 {
+            assert!((fy6 / fy_ref - 1.0).abs() < 1e-3, "Fy/μN = {fy6}, CONTACT {fy_ref}");
+            assert!(
+                (theirs.mz / mz_ref - 1.0).abs() < 1e-3,
+                "Mz = {} N m, CONTACT {mz_ref}",
+                theirs.mz
+            );
+        }
+        diffs.push((fy6 - fy0, theirs.mz - ours.mz));
+    }
+    let (rf, rm) = (diffs[1].0 / diffs[0].0, diffs[1].1 / diffs[0].1);
+    println!("contact case 1: difference ratio 88²/44²: Fy {rf:.3}, Mz {rm:.3}");
+    assert!(
+        (0.3..0.7).contains(&rf) && (0.3..0.7).contains(&rm),
+        "ratios {rf}, {rm}"
+    );
 }
 
 /// full_slip_force_is_mu_n — large creepage.
@@ -212,7 +240,8 @@ fn contact_exact_case1() {
 /// rigid slip, |F| = μ Σ p dA = μN and F opposes (ξ, η).
 /// Goal: |F|/(μN) = 1 within 1e-6 and the direction within 1e-6 rad of
 /// −(ξ, η)/|(ξ, η)|, no element in stick. Creepage |(ξ, η)| = 10: the
-/// elastic part of the slip, ~μp0/G ≈ 4e-3, is 4e-4 of it.
+/// elastic part of the slip, ~μp0/G ≈ 4e-3, is 4e-4 of it. Also ξ = 1e300:
+/// Fx = −μN within 1e-6 (no overflow).
 /// Grid: 24 × 24.
 #[test]
 fn full_slip_force_is_mu_n() {
@@ -227,6 +256,11 @@ fn full_slip_force_is_mu_n() {
     let dot = (s.fx * xi + s.fy * eta) / (f * xi.hypot(eta));
     assert!(cross.abs() < 1e-6 && dot < 0.0, "direction: cross {cross}, dot {dot}");
     assert_eq!(s.n_stick(), 0);
+    // huge creepage: no overflow in the residual's squares (the solve is
+    // scaled by τ_scale = μ p_max)
+    let huge = c.roll(mu, Creepage::new(1e300, 0.0, 0.0));
+    println!("ξ = 1e300: Fx/μN = {}", huge.fx / (mu * c.n));
+    assert!((huge.fx / (mu * c.n) + 1.0).abs() < 1e-6 && huge.fy.abs() < 1e-6 * mu * c.n);
 }
 
 /// mirror_symmetry — left/right mirror image.
@@ -416,4 +450,78 @@ fn rolling_rejects_bad_input() {
         Err(ExactError::NotConverged { residual, .. }) => assert!(residual.is_finite() && residual > 0.0),
         other => panic!("expected NotConverged, got {other:?}"),
     }
+}
+
+/// tiny_creepage_does_not_underflow — ξ = 1e-300.
+///
+/// Source: Kalker's linear theory, Fx = −c²GC11ξ (Kalker 1990, Table E.3,
+/// `KalkerCoefficients::from_semi_axes`: C11 = 5.204 at b/a = 0.5,
+/// ν = 0.28), and the homogeneity of the full-stick problem: the traction
+/// is linear in the creepage, so Fx/ξ at ξ = 1e-300 equals Fx/ξ at
+/// ξ = 1e-9.
+/// Goal: Fx finite, nonzero, within 3 % of −c²GC11ξ (the 64² grid is 1.3 %
+/// off, `kalker_linear_coefficients`) and within 1e-6 of the ξ = 1e-9
+/// result scaled by 1e-291; |Fy| < 1e-9 |Fx| (0 by symmetry up to
+/// rounding), no slip. Before the fix the squares of
+/// the ~1e-289 Pa residuals underflowed and Fx came out 0.
+/// Grid: 64 × 64.
+#[test]
+fn tiny_creepage_does_not_underflow() {
+    let (a, b, nu) = (8e-3, 4e-3, 0.28);
+    let c = case(a, b, 82000.0, 82e9, nu, 64, 64);
+    let k = KalkerCoefficients::from_semi_axes(a, b, nu).unwrap();
+    let cc2 = a * b;
+    let tiny = c.roll(0.3, Creepage::new(1e-300, 0.0, 0.0));
+    let small = c.roll(0.3, Creepage::new(1e-9, 0.0, 0.0));
+    let linear = -cc2 * 82e9 * k.c11 * 1e-300;
+    println!(
+        "ξ = 1e-300: Fx {:e} (linear theory {linear:e}), Newton {}, residual {:e}",
+        tiny.fx, tiny.iterations, tiny.residual
+    );
+    assert!(tiny.fx.is_finite() && tiny.fx < 0.0, "Fx = {}", tiny.fx);
+    assert!(
+        (tiny.fx / linear - 1.0).abs() < 0.03,
+        "Fx = {:e}, linear {linear:e}",
+        tiny.fx
+    );
+    let ratio = (tiny.fx / 1e-300) / (small.fx / 1e-9);
+    assert!((ratio - 1.0).abs() < 1e-6, "Fx/ξ ratio {ratio}");
+    assert!(tiny.fy.abs() < 1e-9 * tiny.fx.abs(), "Fy = {:e}", tiny.fy);
+    assert_eq!(tiny.n_slip(), 0);
+}
+
+/// options_are_validated — tolerance floor and spin offset.
+///
+/// Source: the API contract (module docs of `exact::tangential`): the
+/// residual floor is ~5e-15, so a tolerance below `MIN_TOLERANCE` = 1e-13
+/// is `InvalidOption`; so is a spin offset outside [−1, 1] or NaN. 1e-13
+/// itself is accepted and reached.
+#[test]
+fn options_are_validated() {
+    use wheelrail_contact::exact::tangential::MIN_TOLERANCE;
+    let c = contact_example(16);
+    let cr = Creepage::new(0.0003, -0.000625, 0.625);
+    let run = |o: TangentialOptions| solve_rolling(&c.influence, &c.normal.pressure, 0.3, cr, &o);
+    let opt = TangentialOptions::default();
+    for tolerance in [1e-14, 0.0, f64::NAN] {
+        assert!(matches!(
+            run(TangentialOptions { tolerance, ..opt }),
+            Err(ExactError::InvalidOption { name: "tolerance", .. })
+        ));
+    }
+    for spin_offset in [1.5, -2.0, f64::NAN] {
+        assert!(matches!(
+            run(TangentialOptions { spin_offset, ..opt }),
+            Err(ExactError::InvalidOption {
+                name: "spin_offset",
+                ..
+            })
+        ));
+    }
+    let s = run(TangentialOptions {
+        tolerance: MIN_TOLERANCE,
+        ..opt
+    })
+    .unwrap();
+    assert!(s.residual <= MIN_TOLERANCE, "residual {}", s.residual);
 }

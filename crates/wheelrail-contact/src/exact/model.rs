@@ -18,22 +18,57 @@
 //!   box enlarged by `1 + margin` (CONTACT's examples use 10 %), covered by
 //!   `grid.nx × grid.ny` elements; Mz is about the ellipse centre.
 //! * [`ContactPatch::Gap`] ([`GapPatch`]): any undeformed gap sampled on a
-//!   grid, for non-Hertzian contact; Mz is about the grid origin.
+//!   grid, for non-Hertzian contact. Mz and the spin pole are at
+//!   (x, y) = (0, 0) of the gap's own coordinates (the point the grid's
+//!   `x_min`, `y_min` are measured from, not the grid corner), like
+//!   CONTACT's `spinxo`, `spinyo` = 0. [`GapPatch::validate`] checks the
+//!   public grid too (1 ≤ nx, ny ≤ 1024, dx, dy > 0, finite extent).
 //!
 //! The normal/tangential coupling is dropped (quasi-identical materials,
-//! K = 0): the pressure is solved first and kept.
+//! K = 0): the pressure is solved first and kept. Solver failures reach
+//! the creep interface whole, as [`CreepError::Exact`] (a non-positive load
+//! as [`CreepError::InvalidNormalLoad`]).
 //!
 //! **Default grid 64 × 64, margin 0.1.** The discrete contact area covers
 //! about π/4/1.1² = 65 % of the grid (≈ 2700 elements, ~58 across the
-//! ellipse). The forces converge at about first order in the element size
-//! (tests/exact_tangential.rs): in the linear regime the coefficients are
-//! off by 3–4 % at 32 × 32, 1.0–1.5 % at 64 × 64 and 0.4–0.8 % at 128 ×
-//! 128 (b/a = 0.5 and 1, ν = 0.28); in partial slip with spin (CONTACT's
-//! example) Fy is off by ~5 % at 44 × 44, ~3.5 % at 64 × 64 and ~1.8 % at
-//! 128 × 128 of the first-order extrapolated limit (Mz 3.0 %, 1.9 %, 0.9 %).
-//! 40 × 40 would be 2.5 times cheaper but 3–5 % off; 64 × 64 is the
-//! coarsest power of two near the 1 % aim, at 50–100 ms per evaluation on
-//! 2 shared cores (docs/contact.md §9). Set `grid` for other trade-offs.
+//! ellipse in each direction, whatever its aspect ratio). The forces
+//! converge at about first order in the element size
+//! (tests/exact_tangential.rs). Linear coefficients on the default 64 × 64
+//! against Kalker's Table E.3 (ν = 0.28): a/b = 10: C11 +2.15 %, C22
+//! +2.62 %; a/b = 2 (b/a = 0.5): +1.26 %, +1.55 %; a/b = 1: +1.02 %,
+//! +1.24 %; a/b = 0.1: +1.35 %, +1.47 % (32 × 32: 3–4 %, 128 × 128:
+//! 0.4–0.8 % at b/a = 0.5 and 1). The error comes mostly from the element
+//! length along the rolling direction (the upwind difference): at a/b =
+//! 10, 128 × 32 gives +1.42 %, +1.79 % for the same element count, at
+//! a/b = 0.1, 128 × 64 gives +0.64 %, +0.73 %; but at a/b = 2, 90 × 45 is
+//! worse than 64 × 64 (+1.37 %, +1.61 %), so the counts are not chosen
+//! from the aspect ratio. In partial slip with spin (CONTACT's example) Fy
+//! is off by ~5 % at 44 × 44, ~3.5 % at 64 × 64 and ~1.8 % at 128 × 128 of
+//! the first-order extrapolated limit (Mz 3.0 %, 1.9 %, 0.9 %). 40 × 40
+//! would be 2.5 times cheaper but 3–5 % off; 64 × 64 is the coarsest power
+//! of two near the 1 % aim, at 50–100 ms per evaluation on 2 shared cores
+//! (docs/contact.md §9). Set `grid` for other trade-offs.
+//!
+//! **Spin offset.** `tangential.spin_offset` (default 0) evaluates the spin
+//! part of the rigid slip at x + f·dx ([`super::tangential`], T2a); f = 1/6
+//! is CONTACT's `facphi` and reproduces its case-1 numbers on the same
+//! 44 × 44 grid within 1e-4 (the 2.4 % gap in Fy at f = 0 is this
+//! first-order term; both converge to the same limit).
+//!
+//! **Cache.** [`CreepModel::forces`] and [`CreepModel::solve`] keep the
+//! grid, influence matrices and normal solution of the last
+//! [`CACHE_ENTRIES`] = 4 patches, keyed by the exact bit patterns of
+//! (a, b, N, G, ν, nx, ny, margin) or of the whole [`GapPatch`], and of the
+//! normal options: a curving solver's Jacobian columns that change only
+//! the creepage (and the left and right wheel alternating) then pay for
+//! the rolling solve alone. The results are bit-for-bit those of a fresh
+//! solve ([`Exact::solve_patch`], which never uses the cache;
+//! tests/exact_cache.rs). The cache is a field of the model, shared by its
+//! clones (an `Arc<Mutex<..>>`, held only to look up and insert, never
+//! during a solve; no global state); since the key holds everything the
+//! prepared patch depends on, sharing it cannot change a result.
+//! Patches above [`CACHE_MAX_ELEMENTS`] (256 × 256) are not cached.
+//! [`Exact::cache_statistics`] counts hits and misses.
 //!
 //! # References
 //!
@@ -54,6 +89,7 @@ use crate::creep::{
 use crate::error::CreepError;
 use serde::{Serialize, Serializer};
 use std::f64::consts::PI;
+use std::sync::{Arc, Mutex};
 
 const MODEL: &str = "exact";
 
@@ -110,8 +146,27 @@ pub struct GapPatch {
 }
 
 impl GapPatch {
-    /// Checks N > 0, G > 0, 0 ≤ ν ≤ 0.5, the gap's length and finiteness.
+    /// Checks the grid (1 ≤ nx, ny ≤ [`ExactGrid::MAX`], dx, dy > 0, the
+    /// extent finite: [`ExactError::InvalidGrid`] inside
+    /// [`CreepError::Exact`]), N > 0, G > 0, 0 ≤ ν ≤ 0.5, the gap's length
+    /// and finiteness.
     pub fn validate(&self) -> Result<(), CreepError> {
+        let g = &self.grid;
+        let (x_max, y_max) = (g.x_min + g.nx as f64 * g.dx, g.y_min + g.ny as f64 * g.dy);
+        let counts_ok = (1..=ExactGrid::MAX).contains(&g.nx) && (1..=ExactGrid::MAX).contains(&g.ny);
+        // the grid must be what `Grid::new` builds from its extent
+        let rebuilt = Grid::new(g.nx, g.ny, g.x_min, x_max, g.y_min, y_max);
+        let sizes_ok = g.dx > 0.0 && g.dy > 0.0 && g.dx.is_finite() && g.dy.is_finite();
+        if !(counts_ok && sizes_ok && rebuilt.is_ok()) {
+            return Err(CreepError::Exact(ExactError::InvalidGrid {
+                nx: g.nx,
+                ny: g.ny,
+                x_min: g.x_min,
+                x_max,
+                y_min: g.y_min,
+                y_max,
+            }));
+        }
         if !(self.normal_load > 0.0 && self.normal_load.is_finite()) {
             return Err(CreepError::InvalidNormalLoad { n: self.normal_load });
         }
@@ -167,7 +222,7 @@ fn serialize_grid<S: Serializer>(grid: &Grid, s: S) -> Result<S::Ok, S::Error> {
 }
 
 /// Kalker's exact theory on a grid (module docs).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Exact {
     /// element counts (for elliptic patches; a [`GapPatch`] brings its own grid)
     pub grid: ExactGrid,
@@ -177,6 +232,8 @@ pub struct Exact {
     pub normal: NormalOptions,
     /// tangential solver options
     pub tangential: TangentialOptions,
+    /// prepared patches (module docs, "Cache"); clones share it
+    pub cache: PatchCache,
 }
 
 impl Default for Exact {
@@ -187,6 +244,7 @@ impl Default for Exact {
             margin: 0.1,
             normal: NormalOptions::default(),
             tangential: TangentialOptions::default(),
+            cache: PatchCache::default(),
         }
     }
 }
@@ -238,13 +296,31 @@ impl Exact {
     }
 
     /// Normal problem and steady rolling on a patch: the full solution
-    /// (for the CLI's maps).
+    /// (for the CLI's maps). Always computed afresh (no cache; the
+    /// [`CreepModel`] methods use the cache, module docs).
     pub fn solve_patch(
         &self,
         patch: &ContactPatch,
         friction: f64,
         creepage: Creepage,
     ) -> Result<ExactSolution, ExactError> {
+        let prepared = self.prepare(patch)?;
+        let tangential = solve_rolling(
+            &prepared.influence,
+            &prepared.normal.pressure,
+            friction,
+            creepage,
+            &self.tangential,
+        )?;
+        Ok(ExactSolution {
+            grid: prepared.grid,
+            normal: prepared.normal,
+            tangential,
+        })
+    }
+
+    /// The grid, influence matrices and normal solution of a patch.
+    fn prepare(&self, patch: &ContactPatch) -> Result<Prepared, ExactError> {
         let (grid, gap, n, g, nu) = match patch {
             ContactPatch::Ellipse(e) => {
                 let (grid, gap) = self.ellipse_gap(e)?;
@@ -255,15 +331,84 @@ impl Exact {
         let body = HalfSpace::new(g, nu)?;
         let influence = Influence::new(&grid, &body);
         let normal = solve_normal(&influence, &gap, NormalTarget::Load(n), &self.normal)?;
-        let tangential = solve_rolling(&influence, &normal.pressure, friction, creepage, &self.tangential)?;
-        Ok(ExactSolution {
+        Ok(Prepared {
             grid,
+            influence,
             normal,
-            tangential,
         })
     }
 
-    fn run(&self, input: &CreepInput) -> Result<ExactSolution, CreepError> {
+    /// [`Exact::prepare`] through the cache (module docs): a patch, grid
+    /// and normal options seen among the last [`CACHE_ENTRIES`] are not
+    /// solved again.
+    fn prepare_cached(&self, patch: &ContactPatch) -> Result<Arc<Prepared>, ExactError> {
+        let Some(key) = self.cache_key(patch) else {
+            return self.prepare(patch).map(Arc::new);
+        };
+        let lock = || self.cache.0.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        {
+            let mut cache = lock();
+            if let Some(pos) = cache.entries.iter().position(|(k, _)| *k == key) {
+                // most recently used last
+                let entry = cache.entries.remove(pos);
+                let prepared = Arc::clone(&entry.1);
+                cache.entries.push(entry);
+                cache.hits += 1;
+                return Ok(prepared);
+            }
+            cache.misses += 1;
+        }
+        // solved outside the lock: other threads are not held up
+        let prepared = Arc::new(self.prepare(patch)?);
+        let mut cache = lock();
+        if !cache.entries.iter().any(|(k, _)| *k == key) {
+            cache.entries.push((key, Arc::clone(&prepared)));
+            while cache.entries.len() > CACHE_ENTRIES {
+                cache.entries.remove(0);
+            }
+        }
+        Ok(prepared)
+    }
+
+    /// The cache key of a patch on this model: the exact bit patterns of
+    /// everything the normal solution depends on; `None` (not cached) above
+    /// [`CACHE_MAX_ELEMENTS`] elements.
+    fn cache_key(&self, patch: &ContactPatch) -> Option<CacheKey> {
+        let o = &self.normal;
+        let normal = (o.tolerance.to_bits(), o.max_iterations, o.allow_edge_contact);
+        let (patch, elements) = match patch {
+            ContactPatch::Ellipse(e) => (
+                PatchKey::Ellipse {
+                    bits: [e.a, e.b, e.normal_load, e.shear_modulus, e.poisson_ratio, self.margin].map(f64::to_bits),
+                    nx: self.grid.nx,
+                    ny: self.grid.ny,
+                },
+                self.grid.nx * self.grid.ny,
+            ),
+            ContactPatch::Gap(p) => (
+                PatchKey::Gap {
+                    bits: [
+                        p.grid.dx,
+                        p.grid.dy,
+                        p.grid.x_min,
+                        p.grid.y_min,
+                        p.normal_load,
+                        p.shear_modulus,
+                        p.poisson_ratio,
+                    ]
+                    .map(f64::to_bits),
+                    nx: p.grid.nx,
+                    ny: p.grid.ny,
+                    gap: p.gap.iter().map(|h| h.to_bits()).collect(),
+                },
+                p.grid.len(),
+            ),
+        };
+        (elements <= CACHE_MAX_ELEMENTS).then_some(CacheKey { patch, normal })
+    }
+
+    /// Steady rolling on a cached patch.
+    fn run(&self, input: &CreepInput) -> Result<(Arc<Prepared>, TangentialSolution), CreepError> {
         input.validate()?;
         if let ContactPatch::Ellipse(_) = input.patch {
             self.grid.validate()?;
@@ -276,8 +421,107 @@ impl Exact {
                 });
             }
         }
-        self.solve_patch(&input.patch, input.friction, input.creepage)
-            .map_err(creep_error)
+        let prepared = self.prepare_cached(&input.patch).map_err(creep_error)?;
+        let tangential = solve_rolling(
+            &prepared.influence,
+            &prepared.normal.pressure,
+            input.friction,
+            input.creepage,
+            &self.tangential,
+        )
+        .map_err(creep_error)?;
+        Ok((prepared, tangential))
+    }
+}
+
+/// Entries of the cache of prepared patches (module docs): the left and
+/// right wheel of a wheelset, each with a second contact, alternate.
+pub const CACHE_ENTRIES: usize = 4;
+
+/// Patches with more elements than this (256 × 256) are not cached: their
+/// influence matrices take ~20 MB each, and the rolling solve dominates.
+pub const CACHE_MAX_ELEMENTS: usize = 256 * 256;
+
+/// A patch's grid, influence matrices and normal solution: everything
+/// before the creepage enters.
+struct Prepared {
+    grid: Grid,
+    influence: Influence,
+    normal: NormalSolution,
+}
+
+/// What a [`Prepared`] depends on, as exact bit patterns.
+#[derive(PartialEq, Eq)]
+struct CacheKey {
+    patch: PatchKey,
+    /// NormalOptions: tolerance bits, max_iterations, allow_edge_contact
+    normal: (u64, usize, bool),
+}
+
+#[derive(PartialEq, Eq)]
+enum PatchKey {
+    /// a, b, N, G, ν, margin and the element counts
+    Ellipse { bits: [u64; 6], nx: usize, ny: usize },
+    /// dx, dy, x_min, y_min, N, G, ν, the counts and the gap
+    Gap {
+        bits: [u64; 7],
+        nx: usize,
+        ny: usize,
+        gap: Vec<u64>,
+    },
+}
+
+/// The cache of prepared patches of an [`Exact`] model and its clones
+/// (module docs, "Cache"). It compares equal to any other cache: it never
+/// changes a result.
+#[derive(Clone, Default)]
+pub struct PatchCache(Arc<Mutex<CacheInner>>);
+
+#[derive(Default)]
+struct CacheInner {
+    /// most recently used last
+    entries: Vec<(CacheKey, Arc<Prepared>)>,
+    hits: usize,
+    misses: usize,
+}
+
+impl PartialEq for PatchCache {
+    fn eq(&self, _: &PatchCache) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for PatchCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = self.statistics();
+        write!(f, "PatchCache {{ hits: {}, misses: {} }}", s.hits, s.misses)
+    }
+}
+
+impl PatchCache {
+    /// Hits and misses so far (this cache and the models sharing it).
+    pub fn statistics(&self) -> CacheStatistics {
+        let inner = self.0.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        CacheStatistics {
+            hits: inner.hits,
+            misses: inner.misses,
+        }
+    }
+}
+
+/// Counts of a patch cache (module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CacheStatistics {
+    /// evaluations that found their patch prepared
+    pub hits: usize,
+    /// evaluations that prepared their patch (and stored it)
+    pub misses: usize,
+}
+
+impl Exact {
+    /// The patch cache's counts so far (this model and its clones).
+    pub fn cache_statistics(&self) -> CacheStatistics {
+        self.cache.statistics()
     }
 }
 
@@ -288,6 +532,10 @@ impl Exact {
 /// φ = 1e-9/c with μ = 1: every element sticks, so the result is the
 /// linear theory's. It depends on a/b and ν only: the ellipse is scaled to
 /// c = 5 mm with G = 80 GPa and N = 10 kN. The grid convergence is slow (about first order; docs/contact.md §9).
+///
+/// This is our own number, not a validated one: the crate holds no
+/// independent C33 (no readable source of Kalker's C33 table was found);
+/// the tests check only its structure (linearity, independence of G and N).
 ///
 /// # Errors
 /// Those of the normal and tangential solvers; [`ExactError::InvalidOption`]
@@ -387,23 +635,23 @@ impl CreepModel for Exact {
     }
 
     fn forces(&self, input: &CreepInput) -> Result<CreepForces, CreepError> {
-        let s = self.run(input)?;
+        let (_, t) = self.run(input)?;
         Ok(CreepForces {
-            fx: s.tangential.fx,
-            fy: s.tangential.fy,
-            mz: Some(s.tangential.mz),
+            fx: t.fx,
+            fy: t.fy,
+            mz: Some(t.mz),
         })
     }
 
     fn solve(&self, input: &CreepInput) -> Result<CreepSolution, CreepError> {
-        let s = self.run(input)?;
+        let (p, t) = self.run(input)?;
         Ok(CreepSolution {
             forces: CreepForces {
-                fx: s.tangential.fx,
-                fy: s.tangential.fy,
-                mz: Some(s.tangential.mz),
+                fx: t.fx,
+                fy: t.fy,
+                mz: Some(t.mz),
             },
-            traction: Some(traction_field(&s.grid, &s.normal.pressure, &s.tangential)),
+            traction: Some(traction_field(&p.grid, &p.normal.pressure, &t)),
         })
     }
 }

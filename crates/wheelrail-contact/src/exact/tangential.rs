@@ -49,6 +49,23 @@
 //! A(di + 1, dj))/dx` \[1/Pa\], non-symmetric). The leading column
 //! i = nx − 1 needs u outside the grid, so contact there is refused
 //! ([`ExactError::ContactAtGridEdge`]); the normal solver refuses it too.
+//!
+//! **Spin offset** ([`TangentialOptions::spin_offset`], rolling only): the
+//! spin part of the rigid slip may be taken a fraction f of an element
+//! upstream of the centre,
+//!
+//! ```text
+//! w_(i,j) = (ξ − φ y_j,  η + φ (x_i + f dx))                                   (T2a)
+//! ```
+//!
+//! CONTACT does this with f = `facphi`, default 1/6 (read in
+//! `src/m_sinput.f90`; applied in `set_tang_rhs` of `src/m_sdis.f90` as
+//! `xofs_dq = cos χ · dq · facphi`, `w_y = (x + xofs_dq − spinxo) φ + η`,
+//! with dq = dx in steady rolling; repository `eve70a/CONTACT`). It is a
+//! first-order term in dx: both choices converge to the same continuum
+//! limit. Our default is f = 0; f = 1/6 reproduces CONTACT's published
+//! numbers (tests/exact_tangential.rs, `contact_exact_case1`).
+//!
 //! Check of the sign: in full stick s = 0, so ∂u/∂x = w, and with the
 //! traction free at the leading edge u grows toward the trailing edge as
 //! −w (a − x) (for a local compliance u = L t, FASTSIM's, exactly
@@ -98,7 +115,23 @@
 //! grid coarsened by 2 (pressure averaged over 2 × 2 children, tolerance
 //! 1e-4, recursively while both counts are even and ≥ 32), interpolated
 //! bilinearly from the coarse contact elements; this halves the fine-grid
-//! Newton steps (128 × 128: 6 instead of 17).
+//! Newton steps (128 × 128: 6 instead of 17). The coarse start is skipped
+//! silently (Newton then starts from t = 0, slower but with the same
+//! result) when the coarse problem fails, in particular in rolling when
+//! the fine contact reaches column nx − 2: that column's coarse parent is
+//! the coarse grid's leading column, where contact is refused.
+//!
+//! **Failure modes.** The line search accepts the step α < 1/64 even
+//! when ‖F‖₂ grows (to leave a kink of the projection); if the best ‖F‖₂
+//! has not fallen (by 1e-6 relative) for [`STAGNATION_STEPS`] = 5
+//! Newton steps, the solve ends in [`ExactError::NotConverged`] with the
+//! last residual instead of running all `max_newton` steps. The residual
+//! of a converged solve bottoms out at about 5e-15 (rounding), so a
+//! tolerance below [`MIN_TOLERANCE`] = 1e-13 is refused
+//! ([`ExactError::InvalidOption`]). The problem is positively homogeneous
+//! of degree 1 in (t, w, g): it is solved for t/τ_scale (w and g divided
+//! by τ_scale), so that the squares in ‖F‖₂ and in GMRES neither underflow
+//! nor overflow (ξ = 1e-300 gives Fx = −c²GC11ξ, not 0).
 //!
 //! **Convergence criterion**: `max_k |F_k| / τ_scale ≤ tolerance`, i.e.
 //! the friction-law residual, which is also the size of the next projected
@@ -133,6 +166,16 @@ use super::grid::Grid;
 use super::influence::{Component, Influence};
 use crate::creep::Creepage;
 
+/// The smallest accepted [`TangentialOptions::tolerance`]: the residual
+/// max_k |F_k| / τ_scale of a converged solve bottoms out at about 5e-15
+/// (rounding in the FFT products), so a tolerance below 1e-13 could only
+/// end in [`ExactError::NotConverged`].
+pub const MIN_TOLERANCE: f64 = 1e-13;
+
+/// Newton steps without a decrease of ‖F‖₂ after which the solver gives up
+/// ([`ExactError::NotConverged`] with the last residual; module docs).
+pub const STAGNATION_STEPS: usize = 5;
+
 /// Options of the tangential solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TangentialOptions {
@@ -149,6 +192,11 @@ pub struct TangentialOptions {
     /// start from the solution on the grid coarsened by 2 (recursively,
     /// while both counts are even and ≥ 32): nested iteration (module docs)
     pub nested: bool,
+    /// rolling only: the spin part of the rigid slip is evaluated at
+    /// x + f·dx, w = (ξ − φy, η + φ(x + f·dx)) (module docs, T2a) [-],
+    /// `f` a fraction of the element length dx; 0 (default) evaluates it at
+    /// the element centre, CONTACT uses 1/6 (its `facphi`)
+    pub spin_offset: f64,
 }
 
 impl Default for TangentialOptions {
@@ -160,6 +208,7 @@ impl Default for TangentialOptions {
             restart: 150,
             band: 1,
             nested: true,
+            spin_offset: 0.0,
         }
     }
 }
@@ -167,8 +216,15 @@ impl Default for TangentialOptions {
 impl TangentialOptions {
     fn validate(&self) -> Result<(), ExactError> {
         let bad = |name, value: f64, expected| Err(ExactError::InvalidOption { name, value, expected });
-        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
-            return bad("tolerance", self.tolerance, "0 < tolerance < 1");
+        if !(self.tolerance >= MIN_TOLERANCE && self.tolerance < 1.0) {
+            return bad("tolerance", self.tolerance, "1e-13 ≤ tolerance < 1");
+        }
+        if self.spin_offset.is_nan() || self.spin_offset.abs() > 1.0 {
+            return bad(
+                "spin_offset",
+                self.spin_offset,
+                "−1 ≤ spin_offset ≤ 1 (a fraction of dx)",
+            );
         }
         if self.max_newton == 0 {
             return bad("max_newton", 0.0, "≥ 1");
@@ -280,7 +336,15 @@ pub fn solve_rolling(
             });
         }
     }
-    let rigid = |x: f64, y: f64| (creepage.xi - creepage.phi * y, creepage.eta + creepage.phi * x);
+    options.validate()?;
+    // T2a: the spin part of w_y at x + f·dx (CONTACT's facphi)
+    let x_offset = options.spin_offset * influence.grid().dx;
+    let rigid = |x: f64, y: f64| {
+        (
+            creepage.xi - creepage.phi * y,
+            creepage.eta + creepage.phi * (x + x_offset),
+        )
+    };
     solve(influence, pressure, friction, Kind::Rolling, &rigid, options)
 }
 
@@ -362,8 +426,13 @@ fn solve(
     // the traction stays far below the bound (module docs)
     let w_max = solver.w.iter().fold(0.0_f64, |m, &v| m.max(v.abs()));
     let scale = (friction * p_max).min(solver.rho * w_max);
-    let (iterations, linear_iterations, residual) = solver.run(options, scale)?;
-    Ok(solver.into_solution(iterations, linear_iterations, residual))
+    // the problem is positively homogeneous of degree 1 in (t, w, g): solve
+    // it for t/τ_scale, so that no square of a residual under- or overflows
+    // (creepage 1e-300 and 1e+300 alike)
+    let sigma = if scale > 0.0 && scale.is_finite() { scale } else { 1.0 };
+    solver.rescale(1.0 / sigma);
+    let (iterations, linear_iterations, residual) = solver.run(options, if scale > 0.0 { 1.0 } else { 0.0 })?;
+    Ok(solver.into_solution(iterations, linear_iterations, residual, sigma))
 }
 
 /// The traction of the problem on the grid coarsened by 2 (pressure
@@ -563,6 +632,14 @@ impl<'a> Solver<'a> {
         }
     }
 
+    /// Multiplies the rigid slip, the traction bounds and the traction by
+    /// `r` (the problem is homogeneous of degree 1 in them).
+    fn rescale(&mut self, r: f64) {
+        self.w.iter_mut().for_each(|v| *v *= r);
+        self.bound.iter_mut().for_each(|v| *v *= r);
+        self.t.iter_mut().for_each(|v| *v *= r);
+    }
+
     /// y = L x on the contact elements (T3 or T4 without the rigid part).
     fn apply_l(&mut self, x: &[f64], y: &mut [f64]) {
         for (c, &k) in self.elems.iter().enumerate() {
@@ -603,9 +680,9 @@ impl<'a> Solver<'a> {
             let (fx, fy) = (tx - px, ty - py);
             f[2 * c] = fx;
             f[2 * c + 1] = fy;
-            let m2 = fx * fx + fy * fy;
-            sum += m2;
-            max = max.max(m2.sqrt());
+            let m = fx.hypot(fy);
+            sum += m * m;
+            max = max.max(m);
         }
         (sum.sqrt(), max)
     }
@@ -662,8 +739,10 @@ impl<'a> Solver<'a> {
         let mut prev_norm = norm;
         let mut linear = 0;
         let mut iterations = 0;
+        // stagnation: the best ‖F‖₂ so far and the steps since it last fell
+        let (mut best, mut stalled) = (norm, 0);
         while max / scale > tol {
-            if iterations == options.max_newton {
+            if iterations == options.max_newton || stalled == STAGNATION_STEPS {
                 return Err(ExactError::NotConverged {
                     iterations,
                     residual: max / scale,
@@ -707,6 +786,12 @@ impl<'a> Solver<'a> {
                 }
                 alpha *= 0.5;
             }
+            if norm < (1.0 - 1e-6) * best {
+                best = norm;
+                stalled = 0;
+            } else {
+                stalled += 1;
+            }
         }
         self.t = t;
         self.s = s;
@@ -714,7 +799,14 @@ impl<'a> Solver<'a> {
         Ok((iterations, linear, max / scale))
     }
 
-    fn into_solution(self, iterations: usize, linear_iterations: usize, residual: f64) -> TangentialSolution {
+    /// The solution in physical units: `sigma` undoes [`Solver::rescale`].
+    fn into_solution(
+        self,
+        iterations: usize,
+        linear_iterations: usize,
+        residual: f64,
+        sigma: f64,
+    ) -> TangentialSolution {
         let n = self.grid.len();
         let mut sol = TangentialSolution {
             tx: vec![0.0; n],
@@ -734,16 +826,17 @@ impl<'a> Solver<'a> {
         for (c, &k) in self.elems.iter().enumerate() {
             let (tx, ty) = (self.t[2 * c], self.t[2 * c + 1]);
             let (sx, sy) = (self.s[2 * c], self.s[2 * c + 1]);
-            sol.tx[k] = tx;
-            sol.ty[k] = ty;
-            sol.slip_x[k] = sx;
-            sol.slip_y[k] = sy;
             let z = (tx - self.rho * sx).hypot(ty - self.rho * sy);
             sol.state[k] = if z <= self.bound[c] {
                 ElementState::Stick
             } else {
                 ElementState::Slip
             };
+            let (tx, ty) = (tx * sigma, ty * sigma);
+            sol.tx[k] = tx;
+            sol.ty[k] = ty;
+            sol.slip_x[k] = sx * sigma;
+            sol.slip_y[k] = sy * sigma;
             let (i, j) = (k % self.grid.nx, k / self.grid.nx);
             let (x, y) = (self.grid.x(i), self.grid.y(j));
             fx += tx;
@@ -983,4 +1076,45 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 fn norm2(a: &[f64]) -> f64 {
     dot(a, a).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::influence::HalfSpace;
+
+    /// stagnation_ends_the_solve — the D4 failure mode.
+    ///
+    /// Source: the solver's contract (module docs, "Failure modes"): a
+    /// solve whose ‖F‖₂ stops falling ends after `STAGNATION_STEPS` more
+    /// Newton steps, not after `max_newton`. A traction scale of 1e-30 Pa
+    /// makes the tolerance unreachable (the residual floor is rounding,
+    /// ~1e-6 Pa here), so the iteration must stagnate at that floor.
+    /// Goal: `NotConverged` with fewer than 40 of the 60 allowed Newton
+    /// steps (measured 24; 60 without the exit) and a finite residual.
+    /// Grid: 16 × 16 Hertz circle.
+    #[test]
+    fn stagnation_ends_the_solve() {
+        let grid = Grid::new(16, 16, -1.1e-3, 1.1e-3, -1.1e-3, 1.1e-3).unwrap();
+        let influence = Influence::new(&grid, &HalfSpace::new(80e9, 0.3).unwrap());
+        let pressure: Vec<f64> = (0..grid.len())
+            .map(|k| {
+                let (x, y) = (grid.x(k % 16), grid.y(k / 16));
+                1e9 * (1.0 - (x * x + y * y) / 1e-6).max(0.0).sqrt()
+            })
+            .collect();
+        let options = TangentialOptions::default();
+        let rigid = |_x: f64, y: f64| (1e-3 - 0.5 * y, 0.0);
+        let mut solver = Solver::new(&influence, &pressure, 0.3, Kind::Rolling, &grid, &rigid, &options);
+        match solver.run(&options, 1e-30) {
+            Err(ExactError::NotConverged {
+                iterations, residual, ..
+            }) => {
+                println!("stagnation: NotConverged after {iterations} Newton steps, residual {residual:e}");
+                assert!(iterations < 40, "stopped after {iterations} Newton steps");
+                assert!(residual.is_finite() && residual > 0.0);
+            }
+            other => panic!("expected NotConverged, got {other:?}"),
+        }
+    }
 }

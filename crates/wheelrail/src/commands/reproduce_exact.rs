@@ -134,7 +134,7 @@ pub fn compute(f7: &creep::CreepCase) -> Result<ExactResults> {
     for n in FIG7_CONVERGENCE_GRIDS {
         let m = Exact {
             grid: ExactGrid { nx: n, ny: n },
-            ..exact
+            ..exact.clone()
         };
         let at = |xi: f64| -> Result<f64> {
             let input = CreepInput::ellipse(f7.patch, f7.friction, Creepage::new(xi, 0.0, 0.0));
