@@ -6,7 +6,9 @@
 //! β − β²/3 + β³/27, evaluated here by hand as fractions). Patch: Kalker's
 //! table row a/b = 1 at ν = 0.25 (C11 = 4.12, C22 = 3.67, C23 = 1.47,
 //! Kalker 1990 Table E.3), so the coefficients are table values, not
-//! interpolants.
+//! interpolants. With spin, Mz uses C33 from the table our exact solver
+//! computed (data/reference/c33-exact.md; C33 = 1.18 on this circle);
+//! tests/c33.rs checks it by hand and against the exact solver.
 
 use approx::assert_relative_eq;
 use wheelrail_contact::creep::{CreepInput, CreepModel, Creepage, EllipticPatch, Heuristic, Linear};
@@ -39,10 +41,13 @@ fn linear_is_the_kalker_matrix_product() {
             // φ = 0: Mz = f12 η needs no C33
             assert_eq!(f.mz, Some(m.f12 * eta));
         }
-        // with spin: Fy = −f11 η − f12 φ, and Mz is unknown without C33
+        // with spin: Fy = −f11 η − f12 φ, Mz = f12 η − f22 φ with f22 = c⁴ G C33
+        // (C33 from our computed table, data/reference/c33-exact.md)
         let f = Linear.forces(&input(patch, 0.0, 1e-3, 0.3)).unwrap();
         assert_eq!(f.fy, -m.f11 * 1e-3 - m.f12 * 0.3);
-        assert_eq!(f.mz, None);
+        let c33 = patch.kalker.c33.unwrap();
+        let f22 = (a * b) * (a * b) * G * c33;
+        approx::assert_relative_eq!(f.mz.unwrap(), m.f12 * 1e-3 - f22 * 0.3, max_relative = 1e-12);
     }
 }
 
@@ -128,6 +133,7 @@ fn mirror_flips_lateral_force_and_spin_moment() {
             let g = m.forces(&CreepInput::ellipse(p, MU, c.mirrored())).unwrap();
             assert_eq!(g.fx, f.fx, "{}", m.name());
             assert_eq!(g.fy, -f.fy, "{}", m.name());
+            assert!(f.mz.is_some(), "{}: Mz with C33 known", m.name());
             assert_eq!(g.mz, f.mz.map(|v| -v), "{}", m.name());
         }
     }

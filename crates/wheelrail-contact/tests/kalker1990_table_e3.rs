@@ -60,7 +60,8 @@ fn every_table_entry_is_reproduced_exactly() {
                 assert_eq!(k.c11, v[j], "C11 half {half} g {g} nu {nu}");
                 assert_eq!(k.c22, v[3 + j], "C22 half {half} g {g} nu {nu}");
                 assert_eq!(k.c23, v[6 + j], "C23 half {half} g {g} nu {nu}");
-                assert_eq!(k.c33, None);
+                // C33 is not in Table E.3: it comes from our computed table (tests/c33.rs)
+                assert!(k.c33.is_some_and(|c| c > 0.0));
             }
         }
     }
@@ -214,11 +215,13 @@ fn creep_matrix_scaling_and_signs() {
     assert_relative_eq!(m.f11, c2 * g * k.c22, max_relative = 1e-15);
     assert_relative_eq!(m.f12, c2 * c2.sqrt() * g * k.c23, max_relative = 1e-15);
     assert_relative_eq!(m.f33, c2 * g * k.c11, max_relative = 1e-15);
-    assert_eq!(m.f22, None);
+    // f22 = c⁴G C33 (C33 from our computed table, data/reference/c33-exact.md)
+    let f22 = c2 * c2 * g * k.c33.unwrap();
+    assert_relative_eq!(m.f22.unwrap(), f22, max_relative = 1e-15);
     let f = m.forces(1e-3, 2e-3, 0.1);
     assert_relative_eq!(f.f_long, -m.f33 * 1e-3, max_relative = 1e-15);
     assert_relative_eq!(f.f_lat, -m.f11 * 2e-3 - m.f12 * 0.1, max_relative = 1e-15);
-    assert_eq!(f.m_spin, None);
+    assert_relative_eq!(f.m_spin.unwrap(), m.f12 * 2e-3 - f22 * 0.1, max_relative = 1e-14);
 }
 
 #[test]

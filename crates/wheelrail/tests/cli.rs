@@ -62,8 +62,8 @@ fn hertz_json_has_the_specified_keys() {
     for k in ["c11", "c22", "c23", "f11", "f12", "f33"] {
         assert!(v["kalker"][k].is_number(), "missing kalker.{k}");
     }
-    // C33 has no source yet: it is null, not a made-up number.
-    assert!(v["kalker"]["c33"].is_null() && v["kalker"]["f22"].is_null());
+    // C33 comes from our exact solver's table (data/reference/c33-exact.md); positive.
+    assert!(v["kalker"]["c33"].as_f64().unwrap() > 0.0 && v["kalker"]["f22"].as_f64().unwrap() > 0.0);
     // Thesis Example #1 (Moas 1987 §4.4): a = 0.154 in, b = 0.108 in, σmax = 104 ksi, graph-read: 4 %.
     let inch = 0.0254;
     assert!((v["a"].as_f64().unwrap() / (0.154 * inch) - 1.0).abs() < 0.04);
@@ -537,9 +537,9 @@ fn creep_single_point_from_a_given_patch_with_spin() {
     let v = json(&o);
     let arr = v.as_array().unwrap();
     assert_eq!(arr.len(), 2);
-    // linear with spin and no C33: Mz unknown, not NaN and not a number
+    // linear with spin: Mz = c³GC23η − c⁴GC33φ with C33 from our computed table (a/b = 1.5 is inside it)
     assert_eq!(arr[0]["model"], "linear");
-    assert!(arr[0]["mz"].is_null());
+    assert!(arr[0]["mz"].is_number());
     assert!(arr[1]["mz"].is_number());
     assert_eq!(arr[1]["phi"].as_f64().unwrap(), 0.2);
     std::fs::remove_dir_all(&d).unwrap();

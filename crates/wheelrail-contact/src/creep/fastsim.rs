@@ -71,7 +71,8 @@
 //! thesis' Example #1): the linear theory's lateral–spin coupling is
 //! symmetric, the simplified theory's is not (Fy(φ) goes through L3, Mz(η)
 //! through L2). The φ term amounts to an effective C33 =
-//! (32/(15π)) (b/a)^(3/2) C23; the exact C33 is unknown to this crate.
+//! (32/(15π)) (b/a)^(3/2) C23; compare the exact theory's C33 in
+//! [`crate::kalker::c33`] (computed by this crate's exact solver).
 //!
 //! ## One weighted flexibility (option)
 //!

@@ -17,8 +17,13 @@
 //! Vermeulen & Johnson (1964) for |F|/(μN), with slope 1 at β = 0 and slope
 //! 0 and value 1 at β = 3, so the resultant rises monotonically to μN and
 //! never exceeds it. Scaling Mz by the same ε is our assumption (the
-//! thesis does not say); Mz is `None` where the linear Mz is (φ ≠ 0 without
-//! C33).
+//! thesis does not say). Mz_lin = c³GC23η − c⁴GC33φ includes the spin
+//! moment (C33 from the table our exact solver computed,
+//! [`crate::kalker::c33`]); the saturation measure β stays that of the
+//! forces alone, as in Shen, Hedrick & Elkins (the thesis gives no other):
+//! the spin moment is scaled, it does not saturate the forces. Mz is `None`
+//! where the linear Mz is (φ ≠ 0 with a/b or b/a < 0.1, beyond the C33
+//! table).
 //!
 //! # References
 //!

@@ -10,8 +10,11 @@
 //! The product is [`crate::kalker::CreepMatrix::forces`] exactly; this model
 //! only wraps it in the [`CreepModel`] interface. Valid for vanishing
 //! creepage (full adhesion); it does not saturate, so |F| exceeds μN at
-//! large creepage. Mz is `None` when φ ≠ 0 and C33 is unknown (module docs
-//! of [`crate::kalker::coefficients`]).
+//! large creepage. C33 is the table our exact half-space solver computed
+//! ([`crate::kalker::c33`], not Kalker's published column), so Mz includes
+//! the spin moment −c⁴GC33φ; Mz is `None` only when φ ≠ 0 and the axis
+//! ratio is beyond that table (a/b or b/a < 0.1: `c33` is `None`, module
+//! docs of [`crate::kalker::coefficients`]).
 
 use super::{CreepForces, CreepInput, CreepModel, EllipticPatch};
 use crate::error::CreepError;
@@ -30,7 +33,7 @@ pub(crate) fn matrix(e: &EllipticPatch) -> CreepMatrix {
 pub(crate) fn linear_forces(e: &EllipticPatch, xi: f64, eta: f64, phi: f64) -> CreepForces {
     let m = matrix(e);
     let f = m.forces(xi, eta, phi);
-    // without C33 the spin moment is still exact when there is no spin
+    // without C33 (beyond its table) the spin moment is still exact when there is no spin
     let mz = f.m_spin.or(if phi == 0.0 { Some(m.f12 * eta) } else { None });
     CreepForces {
         fx: f.f_long,

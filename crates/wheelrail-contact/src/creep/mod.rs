@@ -8,7 +8,7 @@
 //!
 //! | model | module | saturates | Mz | traction field |
 //! |---|---|---|---|---|
-//! | Kalker's linear theory | [`linear`] | no | needs C33 when φ ≠ 0 | no |
+//! | Kalker's linear theory | [`linear`] | no | yes (C33 computed, a/b and b/a ≥ 0.1 when φ ≠ 0) | no |
 //! | modified Vermeulen–Johnson (the thesis' CURV) | [`heuristic`] | yes | as linear, scaled | no |
 //! | Kalker's simplified theory, FASTSIM | [`fastsim`] | yes | yes | yes, with stick/slip |
 //! | Polach's method | [`polach`] | yes | no (Polach 2005 gives none) | no |
@@ -121,7 +121,7 @@ pub struct EllipticPatch {
     pub shear_modulus: f64,
     /// ν [-]: combined Poisson's ratio (Kalker 1990 eq 1.64)
     pub poisson_ratio: f64,
-    /// Kalker's C11, C22, C23 (C33 where known) for a/b and ν
+    /// Kalker's C11, C22, C23 and our computed C33 (where tabulated) for a/b and ν
     pub kalker: KalkerCoefficients,
 }
 
@@ -271,7 +271,7 @@ pub struct CreepForces {
     pub fy: f64,
     /// Mz [N·m]: spin moment on the wheel about the patch centre and the
     /// normal; `None` when the model cannot give it (linear theory with
-    /// φ ≠ 0 while C33 is unknown; Polach's method)
+    /// φ ≠ 0 beyond the C33 table, a/b or b/a < 0.1; Polach's method)
     pub mz: Option<f64>,
 }
 

@@ -1,5 +1,6 @@
 //! Kalker's linear creep coefficients C11, C22, C23 for any ellipse and
-//! Poisson's ratio, from his Table E.3 and its asymptotes.
+//! Poisson's ratio, from his Table E.3 and its asymptotes, and C33 from
+//! the table our exact half-space solver computed ([`super::c33`]).
 //!
 //! # Interpolation
 //!
@@ -34,8 +35,14 @@
 //!    g = 0.1). The result is continuous at g = 0.1 but not C¹ there.
 //!
 //! C33 (spin–spin) is not in the transcription of Table E.3 we hold and no
-//! source giving it was found and read; it is `None` until the exact
-//! half-space solver computes it (small-spin limit).
+//! source giving it was found and read. It is interpolated the same way
+//! (steps 1 and 2) in the table [`super::c33`], which this crate's exact
+//! half-space solver computed on Table E.3's knots (small-spin limit, full
+//! stick, Richardson-extrapolated; estimated error ≤ 0.3 % for most
+//! entries, at most 2.7 % (b/a = 0.4, ν = 0.5),
+//! data/reference/c33-exact.md). No asymptote of C33 for g → 0 is held,
+//! so beyond the table (a/b < 0.1 or b/a < 0.1) `c33` is `None`
+//! (refused, not extrapolated).
 //!
 //! # References
 //!
@@ -46,6 +53,7 @@
 //!   SIAM J. Numer. Anal. 17 (1980) 238–246; F.N. Fritsch, J. Butland,
 //!   SIAM J. Sci. Stat. Comput. 5 (1984) 300–304.
 
+use super::c33::{C33_EXACT_A_GT_B, C33_EXACT_A_LE_B};
 use crate::error::KalkerError;
 use crate::literature::{
     kalker_asymptote_small_a_over_b, kalker_asymptote_small_b_over_a, KalkerRow, KALKER_A_GT_B, KALKER_A_LE_B,
@@ -62,8 +70,10 @@ pub struct KalkerCoefficients {
     pub c22: f64,
     /// C23 [-]: lateral force per spin creepage (and spin moment per lateral creepage)
     pub c23: f64,
-    /// C33 [-]: spin moment per spin creepage; `None` until a read source or
-    /// the exact half-space solver provides it
+    /// C33 [-]: spin moment per spin creepage, from the table computed by
+    /// our exact half-space solver ([`super::c33`], not Kalker's published
+    /// table); `None` beyond the table (a/b < 0.1 or b/a < 0.1: no
+    /// asymptote is held)
     pub c33: Option<f64>,
 }
 
@@ -88,10 +98,23 @@ fn knot_s(j: usize) -> f64 {
     }
 }
 
-/// Coefficient `coef` (0: C11, 1: C22, 2: C23) of knot `j` at Poisson's ratio ν:
-/// the table column, or 1/C quadratic through the three columns.
+/// The three ν columns of coefficient `coef` (0: C11, 1: C22, 2: C23 from
+/// Table E.3; 3: C33 from [`super::c33`]) at knot `j`.
+fn knot_columns(j: usize, coef: usize) -> [f64; 3] {
+    if coef < 3 {
+        knot_row(j)[coef]
+    } else if j < 10 {
+        C33_EXACT_A_LE_B[j]
+    } else {
+        C33_EXACT_A_GT_B[18 - j]
+    }
+}
+
+/// Coefficient `coef` (0: C11, 1: C22, 2: C23, 3: C33) of knot `j` at
+/// Poisson's ratio ν: the table column, or 1/C quadratic through the three
+/// columns.
 fn knot_value(j: usize, coef: usize, nu: f64) -> f64 {
-    let c = knot_row(j)[coef];
+    let c = knot_columns(j, coef);
     if let Some(i) = KALKER_NU.iter().position(|&v| v == nu) {
         return c[i];
     }
@@ -192,11 +215,18 @@ impl KalkerCoefficients {
                 interpolate_in_table(-g.ln(), i, nu)
             }
         };
+        // C33: inside the table only (module docs)
+        let (g, s) = if a <= b {
+            (a / b, (a / b).ln())
+        } else {
+            (b / a, -(b / a).ln())
+        };
+        let c33 = (g >= g_min).then(|| interpolate_in_table(s, 3, nu));
         Ok(KalkerCoefficients {
             c11: coef(0),
             c22: coef(1),
             c23: coef(2),
-            c33: None,
+            c33,
         })
     }
 
