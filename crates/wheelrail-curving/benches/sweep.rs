@@ -93,6 +93,7 @@ fn bench(c: &mut Criterion) {
             model,
             newton: NewtonOptions::default(),
             terms: Terms::default(),
+            validity: Validity::default(),
         };
         report(name, &problem, &points);
         let mut group = c.benchmark_group("speed_sweep_100");

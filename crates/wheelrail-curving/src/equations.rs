@@ -21,7 +21,7 @@
 //!
 //! ```text
 //! ξ = 1 + s_c y_c / R − r ρ                    (5.11c)
-//! η = −r ρ θ / cos ε                           (5.11a)
+//! η = −r ρ θ cos φ / cos δ                     (5.11a, the yaw about the rolled wheelset's vertical)
 //! φ = −σ ρ sin δ − s_c cos ε / R               (5.11b, with the rolled axle)
 //! ```
 //!
@@ -29,11 +29,12 @@
 //!
 //! With `F_y = Fy cos ε − N sin ε`, `F_z = Fy sin ε + N cos ε` per contact,
 //! lever arms `p_y = y_c − x`, `p_z = z_c − (r0 + dz)` from the wheelset's
-//! centre, W = m g:
+//! centre, W = m g, the body forces exact in the cant (the thesis' small-angle
+//! forms `s_c m g φ_D` and `−m (g + V² φ_SE / R)` are their first order):
 //!
 //! ```text
-//! lateral   Σ F_y + s_c m g φ_D                 = 0     (3.41, 3.47)
-//! vertical  Σ F_z − m (g + V² φ_SE / R)         = 0     (3.42, 3.48)
+//! lateral   Σ F_y + s_c m (V²/R cos φ_SE − g sin φ_SE)   = 0     (3.41, 3.47)
+//! vertical  Σ F_z − m (g cos φ_SE + V²/R sin φ_SE)       = 0     (3.42, 3.48)
 //! yaw       Σ (−p_y Fx + Mz cos ε)              = 0     (3.43, 3.49)
 //! roll      Σ (p_y F_z − p_z F_y)               = 0     (3.44, 3.50)
 //! spin      Σ (p_z Fx − Mz sin ε)               = 0     (3.45, 3.51)
@@ -149,7 +150,10 @@ fn contact(
     let inv_r = 1.0 / operating.radius;
     let eps = roll + sigma * p.delta;
     let xi = 1.0 + s_c * p.y_track * inv_r - p.r * rho;
-    let eta = -p.r * rho * yaw / eps.cos();
+    // the track's yaw θ about ẑ is θ cos φ about the rolled wheelset's
+    // vertical (and θ sin φ about its axle, a phase of the rotation): the
+    // classical yawed-wheel creepage with the profile angle δ
+    let eta = -p.r * rho * yaw * roll.cos() / p.delta.cos();
     let phi = if problem.terms.spin_creepage {
         -sigma * rho * p.delta.sin() - s_c * eps.cos() * inv_r
     } else {
@@ -238,8 +242,11 @@ pub(crate) fn sum_residuals(
     let v2_over_r = operating.speed * operating.speed / operating.radius;
     let z_centre = problem.geometry.nominal_radius() + dz;
     let mut r = [0.0; 5];
-    r[0] = s_c * m * g * operating.cant_deficiency(g);
-    r[1] = -m * (g + v2_over_r * operating.superelevation);
+    // gravity and the centrifugal (inertial) force of the circular motion
+    // resolved in the canted track frame, exact in φ_SE
+    let (s_se, c_se) = operating.superelevation.sin_cos();
+    r[0] = s_c * m * (v2_over_r * c_se - g * s_se);
+    r[1] = -m * (g * c_se + v2_over_r * s_se);
     for c in contacts {
         let eps = roll + c.wheel.sign() * c.delta;
         let (se, ce) = eps.sin_cos();

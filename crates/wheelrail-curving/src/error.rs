@@ -25,6 +25,25 @@ pub enum CurvingError {
         /// iterations done
         iterations: usize,
     },
+    /// Newton converged, but to a solution outside the range in which the
+    /// small-angle equations hold ([`crate::Validity`]): with saturated
+    /// creep forces the equations have roots at any yaw, and such a root
+    /// is not a steady state of the model.
+    #[error(
+        "solution outside the model's validity: |{which}| = {value:e} > {limit:e} \
+         (iterate {iterate:?})"
+    )]
+    OutOfValidity {
+        /// the converged iterate, in the unknowns of its regime ([`crate::Regime`]), SI
+        iterate: [f64; 5],
+        /// the quantity out of range: `yaw`, or `xi`/`eta` of a contact
+        /// (`xi_left_tread`, `eta_left_flange`, …)
+        which: String,
+        /// its value (rad for the yaw, – for creepages)
+        value: f64,
+        /// the limit it exceeds
+        limit: f64,
+    },
     /// The iteration produced a non-finite number.
     #[error("non-finite value in {what} at iterate {iterate:?}")]
     NonFinite {

@@ -14,7 +14,8 @@
 //! branch ends with a sample solved by the contact search 1 µm inside the
 //! jump (the table's jumps are bisected to `jump_resolution`, 1 µm by
 //! default), on the branch's own side, and the geometry is not evaluated
-//! beyond a branch's ends except by at most that 1 µm.
+//! beyond a branch's ends except by at most that 1 µm, where it is
+//! extrapolated linearly along the chord of the end segment.
 //!
 //! At a jump both contact points of the jumping wheel touch: the end sample
 //! of the branch below gives the point that is left ([`TwoPoint::lower`]),
@@ -282,13 +283,29 @@ impl Branch {
         }
     }
 
-    /// The Hermite interpolant at `y` (clamped to the samples' range).
+    /// The Hermite interpolant at `y`; beyond the samples (at most the
+    /// 1 µm between an end sample and its jump) the chord of the end
+    /// segment extended (linear extrapolation), so that the equations do
+    /// not see a flat geometry there. (The chord, not the end tangent of the
+    /// cubic: the parabola slope at an end sample 1 µm from a jump can be
+    /// dominated by the steep last µm of the flange root, 3.7 rad/mm on
+    /// S1002/UIC60, and extrapolate δ by 4 mrad in 1 µm.)
     fn eval(&self, y: f64) -> [f64; NV] {
         let n = self.ys.len();
         if n == 1 {
             return self.values[0];
         }
-        let y = y.clamp(self.ys[0], self.ys[n - 1]);
+        for (end, next) in [(0, 1), (n - 1, n - 2)] {
+            let beyond = if end == 0 { y < self.ys[0] } else { y > self.ys[n - 1] };
+            if beyond {
+                // the chord of the end segment
+                let h = self.ys[next] - self.ys[end];
+                let d = y - self.ys[end];
+                return std::array::from_fn(|j| {
+                    self.values[end][j] + d * (self.values[next][j] - self.values[end][j]) / h
+                });
+            }
+        }
         let k = match self.ys.binary_search_by(|p| p.total_cmp(&y)) {
             Ok(k) => k.min(n - 2),
             Err(k) => k.saturating_sub(1).min(n - 2),
@@ -476,7 +493,8 @@ impl CurvingGeometry {
     }
 
     /// The single-point geometry at `shift` on branch `branch` (evaluated
-    /// within the branch only; beyond its samples the end sample is used).
+    /// within the branch only; beyond its end samples, i.e. within 1 µm of
+    /// a jump, extrapolated linearly along the end segment's chord).
     pub fn at(&self, branch: usize, shift: f64) -> Result<WheelsetGeometry, CurvingError> {
         let b = self.branches.get(branch).ok_or(CurvingError::InvalidInput {
             field: "branch",

@@ -13,7 +13,10 @@
 //! line search, Armijo constant 1e-4) or the equations reject the trial
 //! point (an error there is taken as an infinite residual), the first unknown may be confined
 //! to an interval (a branch of the geometry) and limited per step, and a
-//! non-finite number anywhere ends the iteration with an error.
+//! non-finite number anywhere ends the iteration with an error; the yaw
+//! step is limited too ([`NewtonOptions::max_yaw_step`]), since with
+//! saturated creep forces the residuals are flat in the yaw and an
+//! undamped step lands on roots far outside the small-angle model.
 
 use crate::error::CurvingError;
 use crate::problem::NewtonOptions;
@@ -101,12 +104,15 @@ pub fn newton_step(j: &[[f64; 5]; 5], f: &[f64; 5]) -> Option<[f64; 5]> {
     dz.iter().all(|x| x.is_finite()).then_some(dz)
 }
 
-/// Newton's method from `z0` (module docs).
+/// Newton's method from `z0` (module docs). `yaw` is the index of the
+/// scaled yaw in `z` and the largest step of it (scaled), see
+/// [`NewtonOptions::max_yaw_step`]: a longer step is scaled down whole.
 pub fn newton(
     f: &mut Residual<'_>,
     z0: [f64; 5],
     options: &NewtonOptions,
     bounds: Option<Bounds>,
+    yaw: Option<(usize, f64)>,
 ) -> Result<Outcome, CurvingError> {
     let mut z = z0;
     if let Some(b) = bounds {
@@ -123,6 +129,13 @@ pub fn newton(
                 iterations: it,
             });
         };
+        if let Some((i, max)) = yaw {
+            // damped step of the yaw
+            if dz[i].abs() > max {
+                let s = max / dz[i].abs();
+                dz.iter_mut().for_each(|d| *d *= s);
+            }
+        }
         if let Some(b) = bounds {
             // damped step of z[0]
             if dz[0].abs() > b.max_step {
@@ -251,7 +264,7 @@ mod tests {
                 );
             }
         }
-        let out = newton(&mut f, z, &NewtonOptions::default(), None).unwrap();
+        let out = newton(&mut f, z, &NewtonOptions::default(), None, None).unwrap();
         let Outcome::Converged { z, iterations, .. } = out else {
             panic!("{out:?}")
         };
@@ -272,7 +285,7 @@ mod tests {
             hi: 1.0,
             max_step: 0.5,
         };
-        let out = newton(&mut f, [0.0; 5], &NewtonOptions::default(), Some(bounds)).unwrap();
+        let out = newton(&mut f, [0.0; 5], &NewtonOptions::default(), Some(bounds), None).unwrap();
         assert!(matches!(out, Outcome::Exit { high: true, .. }), "{out:?}");
     }
 }

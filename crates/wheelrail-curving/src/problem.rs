@@ -24,6 +24,12 @@ pub struct NewtonOptions {
     /// largest Newton step of the lateral shift \[m\] (0.5 mm): a damped step
     /// so that an iterate does not fly across several branches
     pub max_shift_step: f64,
+    /// largest Newton step of the yaw angle \[rad\] (5 mrad): with saturated
+    /// creep forces the equations have roots at any yaw (the lateral creep
+    /// force no longer grows with η), and an undamped step can land on one
+    /// far outside the small-angle model; the whole step is scaled down
+    /// so that `|Δθ|` is at most this
+    pub max_yaw_step: f64,
 }
 
 impl Default for NewtonOptions {
@@ -35,6 +41,7 @@ impl Default for NewtonOptions {
             max_iterations: 50,
             line_search: true,
             max_shift_step: 0.5e-3,
+            max_yaw_step: 5e-3,
         }
     }
 }
@@ -58,6 +65,31 @@ impl Default for Terms {
     }
 }
 
+/// The range in which the model's small-angle equations are trusted
+/// (docs/curving.md §4, §9). A converged solution outside it is rejected
+/// with [`crate::CurvingError::OutOfValidity`]: the equations linearise the
+/// yaw (`sin θ ≈ θ`, `cos θ ≈ 1`, the contact point's longitudinal shift
+/// `r θ tan ε` left out of the lever arms) and the creepages
+/// (eq 5.11 is first order in θ and in the creepages).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Validity {
+    /// largest |θ| \[rad\] (0.05: `1 − cos θ` ≤ 1.25e-3, `θ − sin θ` ≤ 2.1e-5)
+    pub max_yaw: f64,
+    /// largest |ξ| and |η| at a loaded contact [-] (0.05: beyond it the creep
+    /// forces are fully saturated on any patch and the linear creepage
+    /// kinematics of eq 5.11 no longer hold)
+    pub max_creepage: f64,
+}
+
+impl Default for Validity {
+    fn default() -> Self {
+        Validity {
+            max_yaw: 0.05,
+            max_creepage: 0.05,
+        }
+    }
+}
+
 /// Everything that does not change along a sweep.
 #[derive(Clone, Copy, Debug)]
 pub struct CurvingProblem<'a> {
@@ -73,4 +105,6 @@ pub struct CurvingProblem<'a> {
     pub newton: NewtonOptions,
     /// term switches
     pub terms: Terms,
+    /// the range of validity a solution must lie in
+    pub validity: Validity,
 }

@@ -107,7 +107,11 @@ pub struct ContactResult {
     pub a: f64,
     /// b \[m\]: Hertz semi-axis across
     pub b: f64,
-    /// Tγ \[N\]: wear number `|Fx ξ| + |Fy η| + |Mz φ|` (the last term with `mz_used`)
+    /// Tγ \[N\]: wear number, the frictional power over V,
+    /// `|Fx ξ| + |Fy η| + |Mz φ|` (ξ, η [-], φ \[1/m\]; the last term with
+    /// `mz_used`, so it includes the spin work whenever a spin moment is
+    /// used). Absolute values per term: an upper bound of the dissipated
+    /// power `−(Fx ξ + Fy η + Mz φ) V` when a term has the "wrong" sign
     pub wear_number: f64,
 }
 
@@ -120,9 +124,14 @@ pub struct WheelSummary {
     /// centre over the vertical force (sums over the wheel's contacts in the
     /// track frame; positive when the rail pushes the wheel inward)
     pub l_over_v: f64,
-    /// Nadal's limit `(tan δ − μ) / (1 + μ tan δ)` for the wheel's largest
-    /// contact angle [-]
-    pub nadal_limit: f64,
+    /// Nadal's limit `(tan γ − μ) / (1 + μ tan γ)` [-] with γ =
+    /// [`Self::flange_angle`]; `None` (JSON null) when the wheel has no
+    /// loaded contact with δ > 45°
+    pub nadal_limit: Option<f64>,
+    /// γ \[rad\]: the largest angle of a loaded flange contact's plane
+    /// (δ > 45°) to the track plane, `σ ε = δ + σ φ` (the contact angle δ
+    /// plus the wheelset's roll toward this wheel); `None` without one
+    pub flange_angle: Option<f64>,
     /// the largest contact angle of the wheel \[rad\]
     pub max_delta: f64,
 }
@@ -140,9 +149,11 @@ pub struct CurvingSolution {
     pub yaw: f64,
     /// β̇ \[rad/s\]: steady change of the spin rate about the axle (ρ = 1/r0 + β̇/V)
     pub spin_change: f64,
-    /// angle of attack \[rad\]: the angle from the track's direction to the
-    /// wheelset's rolling direction about `+z`; equal to `yaw` for a free
-    /// wheelset (positive turns the wheelset's heading toward the left)
+    /// angle of attack \[rad\]: `s_c θ` (s_c = +1 right-hand, −1 left-hand
+    /// curve): positive when the wheelset's front (its heading, the
+    /// direction of travel) is turned toward the **outer** rail, i.e. the
+    /// outer wheel's flange runs into its rail (the usual sign for a leading
+    /// wheelset in flange contact); the same number for mirror-image curves
     pub angle_of_attack: f64,
     /// roll angle \[rad\] from the geometry
     pub roll: f64,

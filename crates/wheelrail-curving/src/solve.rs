@@ -194,7 +194,12 @@ fn solve_once(
             }
             State::Two(_) => None,
         };
-        let outcome = newton(&mut f, to_scaled(&u, &scale), &problem.newton, bounds)?;
+        let yaw_index = match state {
+            State::Single(_) => 1,
+            State::Two(_) => 0,
+        };
+        let yaw_step = Some((yaw_index, problem.newton.max_yaw_step / scale[yaw_index]));
+        let outcome = newton(&mut f, to_scaled(&u, &scale), &problem.newton, bounds, yaw_step)?;
         match outcome {
             Outcome::Converged { z, iterations: it, .. } => {
                 iterations += it;
@@ -213,6 +218,7 @@ fn solve_once(
                         } else {
                             Regime::SinglePoint
                         };
+                        check_validity(problem, &eval, us[1], &us)?;
                         return Ok(build(problem, operating, &scales, eval, us, regime, iterations));
                     }
                     State::Two(j) => {
@@ -233,6 +239,7 @@ fn solve_once(
                             } else {
                                 Regime::TwoPointTread { shift: tp.shift }
                             };
+                            check_validity(problem, &eval, us[0], &us)?;
                             return Ok(build(problem, operating, &scales, eval, us, regime, iterations));
                         }
                         let (branch, n_wheel) = if n_in < 0.0 {
@@ -391,6 +398,9 @@ fn validate_problem(problem: &CurvingProblem) -> Result<(), CurvingError> {
         ("newton.residual_tolerance", problem.newton.residual_tolerance),
         ("newton.jacobian_step", problem.newton.jacobian_step),
         ("newton.max_shift_step", problem.newton.max_shift_step),
+        ("newton.max_yaw_step", problem.newton.max_yaw_step),
+        ("validity.max_yaw", problem.validity.max_yaw),
+        ("validity.max_creepage", problem.validity.max_creepage),
     ];
     for (field, value) in checks {
         if !(value > 0.0 && value.is_finite()) {
@@ -411,7 +421,45 @@ fn validate_problem(problem: &CurvingProblem) -> Result<(), CurvingError> {
     Ok(())
 }
 
-/// Nadal's limit `(tan δ − μ) / (1 + μ tan δ)` [-] (Nadal 1908).
+/// Rejects a converged solution outside [`crate::Validity`]: |θ| above
+/// `max_yaw`, or |ξ|, |η| of a loaded contact above `max_creepage`.
+fn check_validity(
+    problem: &CurvingProblem,
+    eval: &Evaluation,
+    yaw: f64,
+    iterate: &[f64; 5],
+) -> Result<(), CurvingError> {
+    let v = &problem.validity;
+    if yaw.abs() > v.max_yaw {
+        return Err(CurvingError::OutOfValidity {
+            iterate: *iterate,
+            which: "yaw".into(),
+            value: yaw,
+            limit: v.max_yaw,
+        });
+    }
+    for c in eval.contacts.iter().filter(|c| c.n > 0.0) {
+        for (name, value) in [("xi", c.creepage.xi), ("eta", c.creepage.eta)] {
+            if value.abs() > v.max_creepage {
+                let kind = match c.kind {
+                    ContactKind::Tread => "tread",
+                    ContactKind::Flange => "flange",
+                };
+                return Err(CurvingError::OutOfValidity {
+                    iterate: *iterate,
+                    which: format!("{name}_{}_{kind}", c.wheel),
+                    value,
+                    limit: v.max_creepage,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Nadal's limit `(tan γ − μ) / (1 + μ tan γ)` [-] (Nadal 1908) for a
+/// contact plane at the angle γ to the track plane (our outputs pass the
+/// track-frame angle `σ ε = δ + σ φ` of the flange contact).
 pub fn nadal_limit(delta: f64, friction: f64) -> f64 {
     let t = delta.tan();
     (t - friction) / (1.0 + friction * t)
@@ -434,12 +482,18 @@ fn build(
     let residual_max = (0..5).fold(0.0f64, |m, i| m.max((eval.residuals[i] / rs[i]).abs()));
     let wheels = Side::BOTH.map(|side| {
         let (mut lat, mut vert, mut max_delta) = (0.0, 0.0, f64::NEG_INFINITY);
+        // the largest track-frame angle σ ε = δ + σ φ of a loaded flange contact
+        let mut flange_angle: Option<f64> = None;
         for c in eval.contacts.iter().filter(|c| c.wheel == side) {
             let eps = eval.roll + side.sign() * c.delta;
             lat += c.fy * eps.cos() - c.n * eps.sin();
             vert += c.fy * eps.sin() + c.n * eps.cos();
             if c.n > 0.0 {
                 max_delta = max_delta.max(c.delta);
+                if c.kind == ContactKind::Flange {
+                    let a = side.sign() * eps;
+                    flange_angle = Some(flange_angle.map_or(a, |b: f64| b.max(a)));
+                }
             }
         }
         if max_delta == f64::NEG_INFINITY {
@@ -453,7 +507,8 @@ fn build(
         WheelSummary {
             wheel: side,
             l_over_v: if vert > 0.0 { -side.sign() * lat / vert } else { 0.0 },
-            nadal_limit: nadal_limit(max_delta, problem.friction),
+            nadal_limit: flange_angle.map(|a| nadal_limit(a, problem.friction)),
+            flange_angle,
             max_delta,
         }
     });
@@ -463,7 +518,7 @@ fn build(
         x: eval.shift,
         yaw,
         spin_change,
-        angle_of_attack: yaw,
+        angle_of_attack: operating.direction.sign() * yaw,
         roll: eval.roll,
         dz: eval.dz,
         contacts: eval.contacts,

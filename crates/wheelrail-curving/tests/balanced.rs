@@ -7,7 +7,9 @@
 //! lateral creep forces are small); (2) first-order behaviour near φ_D = 0:
 //! the lateral unbalance `m g φ_D` is linear in φ_D, so θ − θ(0) and
 //! N_L − N_R are proportional to φ_D for small φ_D (ratio of the responses
-//! at 2φ and φ equal to 2), with N_L > N_R for φ_D > 0 in a right-hand
+//! at 2φ and φ equal to 2; the unbalance taken exact in the cant,
+//! `V²/R cos φ_SE − g sin φ_SE`, so that "balanced" means no lateral body
+//! force at all), with N_L > N_R for φ_D > 0 in a right-hand
 //! curve (the thesis' Fig. 29 trend: the overturning moment loads the
 //! outer wheel).
 //! Parameters: synthetic cone (γ = 0.05) on 0.3 m circular rails, heuristic
@@ -28,17 +30,24 @@ fn balanced_equal_loads_and_linear_trends() {
         model: &Heuristic,
         newton: NewtonOptions::default(),
         terms: Terms::default(),
+        validity: Validity::default(),
     };
-    let (radius, cant) = (2000.0, 0.05);
-    let at = |phi_d: f64| {
-        let speed = Operating::speed_for_cant_deficiency(radius, cant, phi_d, load.gravity).unwrap();
+    let (radius, cant): (f64, f64) = (2000.0, 0.05);
+    // u = (V²/R cos φ_SE − g sin φ_SE)/g: the lateral body force over W
+    // in the canted track frame (exact in the cant, as the solver's
+    // equations); u = 0 is balanced running. The thesis' φ_D = V²/(Rg) − φ_SE
+    // differs from u by O(φ_SE³) (4.2e-5 at φ_SE = 0.05).
+    let at = |u: f64| {
+        let speed = (radius * load.gravity * (u + cant.sin()) / cant.cos()).sqrt();
         let op = Operating {
             speed,
             radius,
             direction: CurveDirection::Right,
             superelevation: cant,
         };
-        assert!((op.cant_deficiency(load.gravity) - phi_d).abs() < 1e-12);
+        let v2r = speed * speed / radius;
+        assert!(((v2r * cant.cos() - load.gravity * cant.sin()) / load.gravity - u).abs() < 1e-12);
+        assert!((op.cant_deficiency(load.gravity) - u).abs() < 1e-4);
         let s = solve(&problem, &op, None).unwrap();
         assert_eq!(s.regime, Regime::SinglePoint);
         let (l, r) = (&s.contacts[0], &s.contacts[1]);

@@ -50,6 +50,7 @@ fn linear_cone_balanced_pure_rolling_line() {
             spin_creepage: false,
             gravitational_stiffness: false,
         },
+        validity: Validity::default(),
     };
     let r0 = geometry.nominal_radius();
     // rolling-radius conicity from the geometry rows at 1…3 mm

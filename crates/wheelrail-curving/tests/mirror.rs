@@ -28,6 +28,7 @@ fn left_curve_mirrors_right_curve() {
         model: &model,
         newton: NewtonOptions::default(),
         terms: Terms::default(),
+        validity: Validity::default(),
     };
     let mut kinds = Vec::new();
     for radius in [1000.0, 300.0, 100.0] {

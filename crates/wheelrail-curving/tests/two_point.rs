@@ -20,6 +20,7 @@ fn problem(geometry: &CurvingGeometry) -> CurvingProblem<'_> {
         model: &Heuristic,
         newton: NewtonOptions::default(),
         terms: Terms::default(),
+        validity: Validity::default(),
     }
 }
 
@@ -63,7 +64,7 @@ fn flange_and_tread_longitudinal_forces_oppose() {
     assert!(tread.delta < std::f64::consts::FRAC_PI_4 && flange.delta > std::f64::consts::FRAC_PI_4);
     assert!(jump.to_delta > std::f64::consts::FRAC_PI_4);
     // L/V of the flanging wheel below Nadal's limit for μ = 0.3
-    assert!(s.wheels[0].l_over_v > 0.0 && s.wheels[0].l_over_v < s.wheels[0].nadal_limit);
+    assert!(s.wheels[0].l_over_v > 0.0 && s.wheels[0].l_over_v < s.wheels[0].nadal_limit.unwrap());
 }
 
 /// A two-point tread regime sits exactly at the jump shift with both N > 0,
@@ -101,7 +102,17 @@ fn tread_jump_two_point_and_no_interpolation_across_jumps() {
                 p.delta
             );
             let at_jump = geometry.at(branch, tp.shift).unwrap();
-            assert!((at_jump.point(tp.side).delta - end.delta).abs() < 1e-3 * (1.0 + end.delta));
+            // beyond its end sample a branch is extrapolated along its end
+            // chord (docs/curving.md §9): within 1 µm that moves δ by at
+            // most 1 % of the jump, while a blend across the jump would
+            // move it by about half of it
+            let jump_size = (tp.upper.delta - tp.lower.delta).abs().max(0.05);
+            assert!(
+                (at_jump.point(tp.side).delta - end.delta).abs() < 1e-2 * jump_size,
+                "jump {k} branch {branch}: δ at the jump {} vs end {}",
+                at_jump.point(tp.side).delta,
+                end.delta
+            );
         }
         // and the two branch ends differ by the jump itself
         assert!((tp.lower.y_wheel - tp.upper.y_wheel).abs() > 1e-3 || (tp.lower.delta - tp.upper.delta).abs() > 0.01);
@@ -111,11 +122,10 @@ fn tread_jump_two_point_and_no_interpolation_across_jumps() {
 /// Loss of tread contact: with μ = 0.7 at V = 10 m/s the tread force of the
 /// flanging wheel falls as the radius shrinks (100, 60 m: flange regime),
 /// and at R = 40 m the tread point has lifted: a single flange contact
-/// (δ > 45°), the wheel climbing (x beyond x_f). Its L/V then is at least
-/// Nadal's limit for its contact angle (Nadal 1908: with the creep force
-/// saturated, μN, the flange contact's equilibrium gives exactly the limit
-/// when all of it acts in the contact's lateral direction; a longitudinal
-/// share raises L/V above it).
+/// (δ > 45°), the wheel climbing (x beyond x_f). There the flange contact
+/// must slide up the flange: |F|/μN = 1 within 1e-3 and Fy up the flange
+/// (a claim about the creep state the solver did not impose, so it can
+/// fail, e.g. for an unsaturated or a wrong root).
 #[test]
 fn tread_lift_gives_flange_only_wheel_climb() {
     let (table, geometry) = common::mbench();
@@ -138,11 +148,30 @@ fn tread_lift_gives_flange_only_wheel_climb() {
     let left: Vec<&ContactResult> = climb.contacts.iter().filter(|c| c.wheel == Wheel::Left).collect();
     assert_eq!(left.len(), 1);
     assert_eq!(left[0].kind, ContactKind::Flange);
+    // at wheel climb the flange contact slides up the flange: its creep
+    // force is saturated, |F| = μN (the heuristic law's limit; the
+    // tolerance 1e-3 allows for its asymptotic approach), and points up
+    // the flange (σ Fy > 0: y_c = (0, cos ε, sin ε) has a +z part on the
+    // left wheel), driven by η < 0 from a positive angle of attack (front
+    // toward the outer rail) — the situation of Nadal's limit
+    let f = left[0];
+    let ratio = f.fx.hypot(f.fy) / (p.friction * f.n);
+    assert!((ratio - 1.0).abs() < 1e-3, "|F|/μN = {ratio}");
+    assert!(f.fy > 0.0, "Fy {} N should point up the flange", f.fy);
+    assert!(f.creepage.eta < 0.0 && climb.angle_of_attack > 0.0);
+    // and with Fx ≪ Fy the wheel's L/V is then Nadal's limit at the flange
+    // contact's track-frame angle (Nadal 1908: equilibrium of a saturated
+    // flange contact whose friction force acts all along the flange)
+    assert!(f.fx.abs() < 0.01 * f.fy.abs(), "Fx {} Fy {}", f.fx, f.fy);
     let w = &climb.wheels[0];
+    let nadal = w.nadal_limit.unwrap();
     assert!(
-        w.l_over_v >= w.nadal_limit * (1.0 - 1e-3),
-        "L/V {} Nadal {}",
-        w.l_over_v,
-        w.nadal_limit
+        (w.l_over_v - nadal).abs() < 1e-3 * nadal,
+        "L/V {} Nadal {nadal}",
+        w.l_over_v
+    );
+    eprintln!(
+        "climb: |F|/μN {ratio}, Fx {} Fy {} N, L/V {} Nadal {nadal}, AoA {} rad",
+        f.fx, f.fy, w.l_over_v, climb.angle_of_attack
     );
 }

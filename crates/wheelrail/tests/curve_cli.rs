@@ -123,7 +123,10 @@ const G: f64 = 9.80665;
 /// in our frames): each contact plane is tilted by ε = roll + σδ (σ = +1
 /// left, −1 right); its force on the wheelset in the track frame is
 /// F_y = Fy cos ε − N sin ε, F_z = Fy sin ε + N cos ε; then
-/// Σ F_y + s_c W φ_D = 0 and Σ F_z − (W/g)(g + V² φ_SE / R) = 0.
+/// Σ F_y + s_c (W/g)(V²/R cos φ_SE − g sin φ_SE) = 0 and
+/// Σ F_z − (W/g)(g cos φ_SE + V²/R sin φ_SE) = 0 (exact in the cant; the
+/// thesis' forms `s_c W φ_D` and `(W/g)(g + V² φ_SE / R)` are their first
+/// order).
 /// Returns both residuals over W.
 fn force_balance(p: &serde_json::Value, load: &Load) -> [f64; 2] {
     let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap();
@@ -139,9 +142,13 @@ fn force_balance(p: &serde_json::Value, load: &Load) -> [f64; 2] {
     let phi_d = v * v / (r * G) - load.superelevation;
     assert!((phi_d - f(p, "cant_deficiency")).abs() < 1e-12, "φ_D = V²/(Rg) − φ_SE");
     let m = load.w / G;
+    // body forces in the canted track frame, exact in the cant: centrifugal
+    // V²/R along the horizontal outward, gravity down
+    let (s_se, c_se) = load.superelevation.sin_cos();
+    let v2r = v * v / r;
     [
-        (fy_sum + load.s_c * load.w * phi_d) / load.w,
-        (fz_sum - m * (G + v * v * load.superelevation / r)) / load.w,
+        (fy_sum + load.s_c * m * (v2r * c_se - G * s_se)) / load.w,
+        (fz_sum - m * (G * c_se + v2r * s_se)) / load.w,
     ]
 }
 

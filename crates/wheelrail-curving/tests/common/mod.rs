@@ -26,6 +26,12 @@ pub fn mbench_solver() -> ContactSolver {
     .unwrap()
 }
 
+/// The benchmark solver, built once.
+pub fn mbench_solver_cached() -> &'static ContactSolver {
+    static CELL: OnceLock<ContactSolver> = OnceLock::new();
+    CELL.get_or_init(mbench_solver)
+}
+
 /// A coarse table: ±9 mm at 0.1 mm.
 pub fn table_options() -> TableOptions {
     TableOptions {

@@ -30,7 +30,7 @@ use wheelrail_contact::exact::model::Exact;
 use wheelrail_core::{Dimension, MaterialPair, RawQuantity};
 use wheelrail_curving::{
     ContactKind, CurveDirection, CurvingError, CurvingGeometry, CurvingProblem, CurvingSolution, NewtonOptions,
-    Operating, Terms, WheelsetLoad,
+    Operating, Terms, Validity, WheelsetLoad,
 };
 use wheelrail_geometry::{contact_table, ContactSolver, Side};
 
@@ -753,6 +753,7 @@ pub fn solve_all(
         model: prepared.model.as_ref(),
         newton: prepared.newton,
         terms: Terms::default(),
+        validity: Validity::default(),
     };
     let ops = case.operating_points();
     let results = wheelrail_curving::sweep(&problem, &ops, tick);
@@ -789,7 +790,8 @@ pub struct ContactOut {
     /// Hertz semi-axes \[m\]
     pub a: f64,
     pub b: f64,
-    /// Tγ \[N\]
+    /// Tγ \[N\]: wear number `|Fx ξ| + |Fy η| + |Mz φ|` (Mz the one used
+    /// in the equations)
     pub wear_number: f64,
 }
 
@@ -799,8 +801,10 @@ pub struct WheelOut {
     pub wheel: Side,
     /// L/V [-]: lateral force of the rail toward the track centre over the vertical force
     pub l_over_v: f64,
-    /// Nadal's limit at the wheel's largest contact angle [-]
-    pub nadal_limit: f64,
+    /// Nadal's limit [-] at the track-frame angle of the wheel's loaded
+    /// flange contact (δ > 45°, δ plus the roll toward this wheel); null
+    /// when the wheel has no flange contact
+    pub nadal_limit: Option<f64>,
     /// the largest contact angle of the wheel \[rad\]
     pub max_delta: f64,
     /// Tγ summed over the wheel's contacts \[N\]
@@ -833,7 +837,8 @@ pub struct PointOut {
     pub regime: Option<String>,
     /// the shift of a two-point regime \[m\]
     pub regime_shift: Option<f64>,
-    /// angle of attack \[rad\]
+    /// angle of attack \[rad\]: `s_c θ`, positive when the wheelset's
+    /// front is turned toward the outer rail (s_c = +1 right-hand curve)
     pub angle_of_attack: Option<f64>,
     /// roll \[rad\]
     pub roll: Option<f64>,
@@ -1049,7 +1054,7 @@ pub fn points_csv(points: &[PointOut]) -> Result<String> {
             match p.wheels.iter().find(|w| w.wheel == wheel) {
                 Some(wo) => {
                     row.push(format_number(wo.l_over_v));
-                    row.push(format_number(wo.nadal_limit));
+                    row.push(wo.nadal_limit.map(format_number).unwrap_or_default());
                     row.push(format_number(wo.wear_number));
                 }
                 None => row.extend(std::iter::repeat_n(String::new(), 3)),
@@ -1178,9 +1183,10 @@ pub fn panels(
         series: normal_series,
     }];
     let lv_of = |wheel: Side| move |p: &PointOut| p.wheels.iter().find(|w| w.wheel == wheel).map(|w| w.l_over_v);
-    let nadal_of = |wheel: Side| move |p: &PointOut| p.wheels.iter().find(|w| w.wheel == wheel).map(|w| w.nadal_limit);
+    let nadal_of =
+        |wheel: Side| move |p: &PointOut| p.wheels.iter().find(|w| w.wheel == wheel).and_then(|w| w.nadal_limit);
     let lv = vec![Panel {
-        title: "L/V per wheel with Nadal's limit at its largest contact angle".into(),
+        title: "L/V per wheel with Nadal's limit at its flange contact's angle".into(),
         x_label: x_label.into(),
         y_label: "L/V [-]".into(),
         series: vec![

@@ -30,6 +30,9 @@ pub const LINEAR_R2: f64 = 0.95;
 pub const NORMAL_LOAD_R2: f64 = 0.99;
 /// The smallest change over a sweep that counts as a response, not noise: yaw \[rad\].
 pub const MIN_YAW_CHANGE: f64 = 1e-4;
+/// The smallest relative change of β̇/V over a sweep that counts as a
+/// response to φ_D (conclusion 5) [-].
+pub const MIN_SPIN_RESPONSE: f64 = 0.01;
 
 /// The path a compiled-in example is anchored at: the checkout's `examples/`.
 fn example_path(name: &str) -> PathBuf {
@@ -271,25 +274,47 @@ pub fn conclusions(c1: &[PointOut], c2: &[PointOut], outer: Side, axle_load: f64
         }),
     });
 
-    // 5: spin change proportional to φ_D (both cases, each over its converged points)
-    let spin1 = line_fit(&by_phi(&|p| p.spin_change.unwrap_or(0.0)));
-    let conv2: Vec<(f64, f64)> = converged(c2)
-        .map(|p| (p.cant_deficiency, p.spin_change.unwrap_or(0.0)))
-        .collect();
-    let spin2 = line_fit(&conv2);
+    // 5: spin change proportional to φ_D. β̇ carries a purely kinematic
+    // part: at a fixed shift the wheels roll on radii ≠ r0, so β̇ = V(1/r − 1/r0)
+    // grows with V whatever the lateral load. Speed varies along case 1, so
+    // φ_D = V²/(Rg) − φ_SE and V move together and β̇ against φ_D would show a
+    // line from V alone; β̇/V removes that part. Shown when β̇/V follows φ_D
+    // (R² ≥ LINEAR_R2) AND changes by at least MIN_SPIN_RESPONSE of its mean
+    // over the sweep, in both cases.
+    let per_speed = |pts: &mut dyn Iterator<Item = &PointOut>| -> Vec<(f64, f64)> {
+        pts.filter(|p| p.speed > 0.0)
+            .map(|p| (p.cant_deficiency, p.spin_change.unwrap_or(0.0) / p.speed))
+            .collect()
+    };
+    let s1 = per_speed(&mut single_point(c1).into_iter());
+    let s2 = per_speed(&mut converged(c2));
+    let response = |pts: &[(f64, f64)], fit: Option<LineFit>| -> Option<(LineFit, f64)> {
+        let fit = fit?;
+        let mean = pts.iter().map(|p| p.1.abs()).sum::<f64>() / pts.len() as f64;
+        let lo = pts.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
+        let hi = pts.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max);
+        let change = (fit.slope * (hi - lo)).abs();
+        Some((fit, if mean > 0.0 { change / mean } else { f64::INFINITY }))
+    };
+    let r1 = response(&s1, line_fit(&s1));
+    let r2 = response(&s2, line_fit(&s2));
+    let text = |r: Option<(LineFit, f64)>| match r {
+        Some((f, rel)) => format!(
+            "β̇/V slope {:.4e} 1/(m·rad), R² = {:.5}, change over the sweep {:.2e} of its mean ({} points)",
+            f.slope, f.r2, rel, f.n
+        ),
+        None => "fewer than 3 points".into(),
+    };
+    let ok = |r: Option<(LineFit, f64)>| r.map(|(f, rel)| f.r2 >= LINEAR_R2 && rel >= MIN_SPIN_RESPONSE);
     rows.push(ConclusionCheck {
         number: 5,
         conclusion: t(4),
         check: format!(
-            "least-squares line of β̇ against φ_D: case 1 over its single-point points, case 2 over all its converged points (single-point and flanging, as the thesis' Figure 31); shown if R² ≥ {LINEAR_R2} in both"
+            "least-squares line of β̇/V (the spin change with its purely kinematic part ∝ V removed) against φ_D: case 1 over its single-point points, case 2 over all its converged points; shown if in both R² ≥ {LINEAR_R2} and β̇/V changes by at least {MIN_SPIN_RESPONSE} of its mean over the sweep"
         ),
-        measured: format!(
-            "case 1: {}; case 2: {}",
-            fit_text(spin1, "rad/s"),
-            fit_text(spin2, "rad/s")
-        ),
-        verdict: verdict(match (spin1, spin2) {
-            (Some(a), Some(b)) => Some(a.r2 >= LINEAR_R2 && b.r2 >= LINEAR_R2),
+        measured: format!("case 1: {}; case 2: {}", text(r1), text(r2)),
+        verdict: verdict(match (ok(r1), ok(r2)) {
+            (Some(a), Some(b)) => Some(a && b),
             _ => None,
         }),
     });
@@ -423,7 +448,7 @@ pub fn section(report: &mut Report, files: &mut Outputs) -> Result<()> {
         "curving_case2_lv.svg",
         stacked_svg("Case 2: L/V per wheel and Nadal's limit", &panels[3], 900, 420)?,
     );
-    report.figure("curving_case2_lv.svg", "Beyond the thesis: L/V of each wheel and Nadal's limit (tan δ − μ)/(1 + μ tan δ) at the flanging wheel's largest contact angle, case 2.");
+    report.figure("curving_case2_lv.svg", "Beyond the thesis: L/V of each wheel and Nadal's limit (tan γ − μ)/(1 + μ tan γ) at the track-frame angle γ = δ + σφ of the flanging wheel's flange contact (none without flange contact), case 2.");
     files.add("curving_case1.csv", curve::points_csv(&c1.points)?);
     files.add("curving_case2.csv", curve::points_csv(&c2.points)?);
 
@@ -684,9 +709,32 @@ mod tests {
             ["not shown", "not shown", "not shown", "shown", "not shown"],
             "{v:?}"
         );
+        // β̇ ∝ V with β̇/V constant (the kinematic part only): not shown,
+        // although β̇ against φ_D alone would be a near-perfect line
+        let mut k1: Vec<PointOut> = conclusions_fixture_speeds();
+        for p in k1.iter_mut() {
+            p.spin_change = Some(5.25e-3 * p.speed);
+        }
+        let c2k: Vec<PointOut> = b2.clone();
+        let v = conclusions(&k1, &c2k, Side::Left, w);
+        assert_eq!(v[4].verdict, "not shown", "{:?}", v[4]);
         // no flange contact at all: conclusion 3 cannot be tested
         let v = conclusions(&b1[..3], &b2[..4], Side::Left, w);
         assert_eq!(v[2].verdict, "not testable");
+    }
+
+    /// Case-1-like points: V from 30 to 50 m/s on R = 700 m, φ_D from
+    /// V²/(Rg) − 0.2.
+    fn conclusions_fixture_speeds() -> Vec<PointOut> {
+        (0..9)
+            .map(|i| {
+                let v = 30.0 + 2.5 * i as f64;
+                let d = v * v / (700.0 * 9.81) - 0.2;
+                let mut p = point(d, 700.0, 0.008, -5e-3 * d, 0.0, 15e3 + 1e4 * d, 15e3 - 5e3 * d, None);
+                p.speed = v;
+                p
+            })
+            .collect()
     }
 
     /// A line through exact points has R² = 1 and the slope of its
