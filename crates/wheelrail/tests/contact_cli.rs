@@ -92,9 +92,9 @@ fn exact_examples_run_with_the_specified_keys_and_files() {
 /// within 3 % of πab (+1.3 %: the element-wise area overshoots by about half
 /// an element along the edge), the approach within 1 % (−0.03 %), and the
 /// load exactly the 3500 lbf asked for. The rolling solution at ξ = 0.001:
-/// Fx opposes ξ and lies below Kalker's linear theory c²GC11ξ (the hertz
-/// command's f33·ξ; the saturating exact force is below its tangent at 0),
-/// and Fy, Mz vanish by the x-axis symmetry of the patch.
+/// Fx opposes ξ, and Fy, Mz vanish by the x-axis symmetry of the patch
+/// (the size of Fx is checked against Kalker's linear theory in
+/// `example1_exact_rolling_tends_to_kalker_linear_theory`).
 #[test]
 fn example1_exact_matches_the_hertz_command() {
     let (o, d) = run_out("ex1", &["contact", "examples/thesis_ex1_exact.toml", "--json"]);
@@ -122,10 +122,48 @@ fn example1_exact_matches_the_hertz_command() {
     // 3500 lbf, the international pound-force (exact factor 4.4482216152605 N)
     assert!(rel(f(&c, "n"), 3500.0 * 4.448_221_615_260_5).abs() < 1e-9);
     assert_eq!(f(&c, "n_elements"), 32.0 * 32.0);
-    let linear = f(&h["kalker"], "f33") * 0.001;
     let fx = f(&c, "fx");
-    assert!(fx < 0.0 && -fx < linear, "Fx {fx} vs linear {linear}");
+    assert!(fx < 0.0, "Fx {fx} opposes xi > 0");
     assert!(f(&c, "fy").abs() < 1e-9 * fx.abs() && f(&c, "mz").abs() < 1e-9 * fx.abs() * a);
+}
+
+/// Example #1 rolling at the small creepage ξ = 1e-5 (μ = 0.65, far from
+/// saturation): the exact force tends to Kalker's linear theory
+/// c²GC11ξ with grid refinement (the `hertz` command's f33·ξ, C11 from
+/// Kalker's table, Kalker 1990 Table E.3: the exact theory's own
+/// small-creepage limit, an independent reference). The ratio −Fx/(f33 ξ)
+/// must fall toward 1 from 32×32 to 64×64 and lie within 2 % of 1 at
+/// 64×64 (measured 1.0221 / 1.0138 / 1.0062 at 32² / 64² / 128², with
+/// f33 = 3.8471e6 N; first order in the element size).
+#[test]
+fn example1_exact_rolling_tends_to_kalker_linear_theory() {
+    let (o, d) = run_out("ex1h3", &["hertz", "examples/thesis_ex1_hertz.toml", "--json"]);
+    let h = json(&o);
+    std::fs::remove_dir_all(&d).unwrap();
+    let linear = f(&h["kalker"], "f33") * 1e-5;
+    let base = std::fs::read_to_string(repo().join("examples/thesis_ex1_exact.toml")).unwrap();
+    assert!(base.contains("xi = 0.001\n") && base.contains("nx = 32\nny = 32\n"));
+    let d = tmp("ex1-refine");
+    let ratio = |n: usize| {
+        let text = base
+            .replace("xi = 0.001\n", "xi = 1e-5\n")
+            .replace("nx = 32\nny = 32\n", &format!("nx = {n}\nny = {n}\n"));
+        let case = write_case(&d, &format!("ex1_{n}.toml"), &text);
+        let (o, d2) = run_out(
+            &format!("ex1-refine-{n}"),
+            &["contact", case.to_str().unwrap(), "--json"],
+        );
+        let v = json(&o);
+        std::fs::remove_dir_all(&d2).unwrap();
+        -f(&v, "fx") / linear
+    };
+    let (coarse, fine) = (ratio(32), ratio(64));
+    std::fs::remove_dir_all(&d).unwrap();
+    assert!(
+        (fine - 1.0).abs() < (coarse - 1.0).abs(),
+        "refinement moves away from the linear theory: {coarse} (32²) → {fine} (64²)"
+    );
+    assert!((fine - 1.0).abs() < 0.02, "exact/linear at 64²: {fine} (32²: {coarse})");
 }
 
 fn write_case(d: &Path, name: &str, text: &str) -> PathBuf {
@@ -462,26 +500,57 @@ fn profiles_gap_mirror_symmetry() {
 }
 
 /// Two contact regions of one wheel (S1002/UIC60 at 6.25 mm, tread root at
-/// 38° and flange at 70°, with a two-point tolerance of 50 µm so that the
-/// search reports both): each region is solved on its own plane with a
+/// 38.2° and flange at 69.5°; the contact search reports both with the default
+/// two-point tolerance, and 10, 50 or 200 µm give the same result). Region 1
+/// fills its grid up to the cut toward the flange region (its undeformed
+/// gap there, 0.77 µm, is below its approach, 88.8 µm; 24 elements of the
+/// 40×40 grid in contact in the cut row): the regions
+/// join, and by default the case is refused (exit 1) naming
+/// `[contact.profiles] shift`, both angles and the key that accepts it.
+/// With `allow_joined_regions = true` it runs with a warning, that patch
+/// says `"cut_contact": true`, each region is solved on its own plane with a
 /// common vertical approach, and the vertical components of the normal
 /// loads add up to the wheel load (vertical equilibrium, Σ N_i cos θ_i = Q,
 /// to 1e-6), both regions carrying load.
 #[test]
 fn two_contact_regions_share_the_wheel_load() {
     let d = tmp("two");
+    let refused = write_case(&d, "joined.toml", &mbench("6.25 mm", "left", "", ""));
+    let out = d.join("out-refused");
+    fails_with(
+        &["contact", refused.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        &d,
+        &[
+            "joined.toml",
+            "[contact.profiles] shift",
+            "allow_joined_regions",
+            "38.",
+            "69.5",
+            "gap at the cut",
+            "approach",
+            "planar half-space",
+        ],
+    );
+    assert!(!out.exists(), "nothing may be written on error");
     let case = write_case(
         &d,
         "two.toml",
-        &mbench(
-            "6.25 mm",
-            "left",
-            "",
-            "\n[geometry]\ntwo_point_tolerance = \"0.05 mm\"\n",
-        ),
+        &mbench("6.25 mm", "left", "", "")
+            .replace("side = \"left\"\n", "side = \"left\"\nallow_joined_regions = true\n"),
+    );
+    assert!(
+        case.exists()
+            && std::fs::read_to_string(&case)
+                .unwrap()
+                .contains("allow_joined_regions = true")
     );
     let (o, d1) = run_out("two-run", &["contact", case.to_str().unwrap(), "--json"]);
     let v = json(&o);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("warning") && err.contains("allow_joined_regions") && err.contains("cut_contact"),
+        "{err}"
+    );
     let out = d1.join("out");
     for file in ["pressure_1.svg", "pressure_2.svg", "traction_1.svg", "traction_2.svg"] {
         assert!(out.join(file).exists(), "{file}");
@@ -490,6 +559,7 @@ fn two_contact_regions_share_the_wheel_load() {
     std::fs::remove_dir_all(&d).unwrap();
     let patches = v.as_array().unwrap();
     assert_eq!(patches.len(), 2, "{v}");
+    assert!(patches.iter().any(|p| p["cut_contact"] == true), "{v}");
     let vertical: f64 = patches
         .iter()
         .map(|p| f(p, "n") * f(&p["surface"], "plane_inclination").cos())
@@ -501,4 +571,169 @@ fn two_contact_regions_share_the_wheel_load() {
         .map(|p| f(&p["surface"], "contact_angle").to_degrees())
         .collect();
     assert!((angles[0] - angles[1]).abs() > 15.0, "{angles:?}");
+}
+
+/// Runs `wheelrail` in `cwd` with `args`, expecting success; returns stderr.
+fn stderr_of_success(args: &[&str], cwd: &Path) -> String {
+    let o = Command::new(env!("CARGO_BIN_EXE_wheelrail"))
+        .current_dir(cwd)
+        .args(args)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert!(o.status.success(), "{args:?}: {err}");
+    err
+}
+
+/// Implausible inputs are flagged naming the key. The wheelset shift of the
+/// `profiles` gap: 50 mm, outside the contact-geometry range (±12 mm by
+/// default), is refused naming `[contact.profiles] shift`; 0.25 mm beyond
+/// the flange-contact shift x_f that the `geometry` command bisects for the
+/// same wheelset (an independent solve: 6.2523 mm for S1002/UIC60) warns
+/// on stderr, 0.25 mm below it does not. The approach: Example #2 pressed
+/// by 5 mm gives p_max/G above 0.1 (a warning naming `[contact] approach`;
+/// measured 0.126), the shipped 3500 lbf case (p_max ≈ 0.77 GPa, 0.01 G)
+/// does not warn.
+#[test]
+fn implausible_shift_and_approach_are_flagged() {
+    let d = tmp("implausible");
+    let out = d.join("out");
+    let far = write_case(&d, "far.toml", &mbench("50 mm", "left", "", ""));
+    fails_with(
+        &["contact", far.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        &d,
+        &["far.toml", "[contact.profiles] shift", "shift_min"],
+    );
+    assert!(!out.exists());
+    let (o, d1) = run_out(
+        "implausible-geo",
+        &["geometry", "examples/mbench_s1002_uic60.toml", "--json"],
+    );
+    let x_f = f(&json(&o), "x_f_left");
+    std::fs::remove_dir_all(&d1).unwrap();
+    for (name, shift, warns) in [("beyond", x_f + 0.25e-3, true), ("before", x_f - 0.25e-3, false)] {
+        let text = mbench(&format!("{} mm", shift * 1e3), "left", "", "")
+            .replace("problem = \"rolling\"", "problem = \"normal\"")
+            .replace("friction = 0.3\n", "")
+            .replace("xi = 0.001\n", "");
+        let case = write_case(&d, &format!("{name}.toml"), &text);
+        let err = stderr_of_success(
+            &[
+                "contact",
+                case.to_str().unwrap(),
+                "--json",
+                "--out",
+                out.to_str().unwrap(),
+            ],
+            &d,
+        );
+        let warned = err.contains("warning") && err.contains("[contact.profiles] shift") && err.contains("x_f");
+        assert_eq!(warned, warns, "shift {shift} m, x_f {x_f} m: {err}");
+    }
+    let ex2 = std::fs::read_to_string(repo().join("examples/thesis_ex2_exact.toml")).unwrap();
+    assert!(ex2.contains("normal_load = \"3500 lbf\""));
+    let pressed = write_case(
+        &d,
+        "pressed.toml",
+        &ex2.replace("normal_load = \"3500 lbf\"", "approach = \"5 mm\""),
+    );
+    let err = stderr_of_success(
+        &["contact", pressed.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        &d,
+    );
+    assert!(
+        err.contains("warning") && err.contains("[contact] approach") && err.contains("p_max"),
+        "{err}"
+    );
+    let err = stderr_of_success(
+        &[
+            "contact",
+            repo().join("examples/thesis_ex2_exact.toml").to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        &d,
+    );
+    assert!(!err.contains("warning"), "{err}");
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// A reused output folder: the names this command writes (`grid.csv`,
+/// `pressure[_K].svg`, `traction[_K].svg`) left by an earlier run with
+/// more patches or a tangential problem are deleted; other files stay.
+/// Example #2 (normal problem, one patch) writes grid.csv and pressure.svg
+/// only, so pressure_2.svg, traction.svg and traction_1.svg must go, while
+/// notes.txt and pressure_old.svg (not a name of this command) remain.
+#[test]
+fn stale_outputs_of_a_reused_folder_are_removed() {
+    let d = tmp("stale");
+    let out = d.join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    let stale = ["pressure_2.svg", "traction.svg", "traction_1.svg"];
+    let kept = ["notes.txt", "pressure_old.svg"];
+    for name in stale.iter().chain(&kept).chain(&["grid.csv"]) {
+        std::fs::write(out.join(name), "old").unwrap();
+    }
+    stderr_of_success(
+        &[
+            "contact",
+            repo().join("examples/thesis_ex2_exact.toml").to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        &d,
+    );
+    for name in stale {
+        assert!(!out.join(name).exists(), "{name} is stale");
+    }
+    for name in kept {
+        assert!(out.join(name).exists(), "{name} is not ours");
+    }
+    assert_ne!(std::fs::read_to_string(out.join("grid.csv")).unwrap(), "old");
+    assert!(out.join("pressure.svg").exists());
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// Out-of-range numbers in error messages are printed in exponent form
+/// with no absolute-value bars: ξ = 1e300 in `creep` and `contact` gives
+/// "1e300" (not 300 digits), and a sliding force target names its magnitude.
+#[test]
+fn error_numbers_are_short() {
+    let d = tmp("numbers");
+    let hertz = "[hertz]\nnormal_load = \"3500 lbf\"\nbody1 = { radius_rolling = \"16.5 in\", radius_lateral = \"inf\" }\nbody2 = { radius_rolling = \"inf\", radius_lateral = \"10 in\" }\n";
+    for (cmd, name, text, key) in [
+        (
+            "creep",
+            "creep.toml",
+            format!("{STEEL}{hertz}[creep]\nmodels = [\"linear\"]\nfriction = 0.3\nxi = 1e300\n"),
+            "[creep] xi",
+        ),
+        (
+            "contact",
+            "contact.toml",
+            format!("{STEEL}{hertz}[contact]\nproblem = \"rolling\"\nfriction = 0.3\nxi = 1e300\n"),
+            "[contact] xi",
+        ),
+        (
+            "contact",
+            "force.toml",
+            format!("{STEEL}{hertz}[contact]\nproblem = \"shift\"\nfriction = 0.3\nforce_x = \"-10230.9 N\"\n"),
+            "[contact] force_x",
+        ),
+    ] {
+        let case = write_case(&d, name, &text);
+        let o = Command::new(env!("CARGO_BIN_EXE_wheelrail"))
+            .current_dir(&d)
+            .args([cmd, case.to_str().unwrap()])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(
+            err.contains(key) && !err.contains('|') && !err.contains("00000"),
+            "{err}"
+        );
+        assert!(err.contains("e300") || err.contains("1.0231e4"), "{err}");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
 }

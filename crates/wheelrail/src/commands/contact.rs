@@ -12,6 +12,15 @@
 //! the totals: one object, or for the `profiles` gap an array with one
 //! object per contact region.
 //!
+//! For the `profiles` gap, contact that reaches the cut between two contact
+//! regions (their planes meet at the wheel arc-length midpoint between the
+//! contact groups) is refused unless `[contact.profiles]
+//! allow_joined_regions = true` ([`region_cuts`], `patch::solve`); shifts
+//! outside `[geometry] shift_min … shift_max` are refused and shifts beyond
+//! the flange-contact shift warned about; p_max/G above
+//! [`PLAUSIBLE_PRESSURE_RATIO`] is warned about; files of this command's
+//! output names left in the output folder are deleted before writing.
+//!
 //! Potential contact area ("auto" extent): the Hertz ellipse's box enlarged
 //! by `margin` for the `hertz` gap; for the other gaps the box of the
 //! interpenetration region {h < δ} at a generous trial approach (which
@@ -43,7 +52,7 @@ use wheelrail_contact::exact::tangential::{RigidShift, TangentialOptions};
 use wheelrail_contact::exact::{HalfSpace, NormalOptions};
 use wheelrail_contact::{HertzGeometry, HertzSolution};
 use wheelrail_core::{Dimension, MaterialPair, RawQuantity};
-use wheelrail_geometry::{gap_surfaces, ContactSolver, GapOptions, GapSurface, Side};
+use wheelrail_geometry::{gap_surfaces_for_row, ContactSolver, GapOptions, GapSurface, Side};
 
 /// `[contact]`: the gap, the load, the grid and the problem of one exact solve.
 #[derive(Debug, Default, Deserialize)]
@@ -124,6 +133,9 @@ pub struct RawProfileGap {
     pub half_width: Option<RawQuantity>,
     pub samples: Option<usize>,
     pub max_gap: Option<RawQuantity>,
+    /// accept contact that reaches the cut between two contact regions
+    /// (a warning and `"cut_contact": true` instead of an error)
+    pub allow_joined_regions: Option<bool>,
 }
 
 /// `[contact.solver]`: tolerances of the iterative solvers.
@@ -162,7 +174,65 @@ pub enum GapKind {
         surfaces: Vec<GapSurface>,
         shift: f64,
         side: Side,
+        /// for each surface, the neighbour surface beyond its first and its
+        /// last sample where that end is the inter-region cut ([`region_cuts`])
+        cuts: Vec<[Option<usize>; 2]>,
+        /// `[contact.profiles] allow_joined_regions`
+        allow_joined: bool,
     },
+}
+
+/// The inter-region cuts of the gap surfaces of one wheel: for each surface,
+/// `[first end, last end]`, the index of the surface beyond that end where
+/// the end is the cut between two contact regions (the geometry crate cuts
+/// the wheel at the arc-length midpoint between contact groups,
+/// `wheelrail_geometry::gap_surfaces_for_row`), `None` where the surface ends
+/// for another reason (`max_gap`, `half_width`, a fold or the profile's end).
+///
+/// [`GapSurface`] does not say why it ends; the two surfaces meeting at a cut
+/// end at the same wheel point, so an end is a cut where another surface has
+/// an end whose wheel profile coordinate `y_wheel` and local surface angle
+/// `delta` agree with it to within the wheel-arc spread of two samples
+/// (2 ds / cos 75°, and 2 ds / 0.26 rad in angle over a 1 mm-radius corner
+/// at most; the ends of distinct regions lie millimetres apart).
+pub fn region_cuts(surfaces: &[GapSurface]) -> Vec<[Option<usize>; 2]> {
+    let ends = |s: &GapSurface| {
+        let n = s.s.len();
+        [(s.y_wheel[0], s.delta[0]), (s.y_wheel[n - 1], s.delta[n - 1])]
+    };
+    let spacing = |s: &GapSurface| {
+        let n = s.s.len();
+        if n > 1 {
+            (s.s[n - 1] - s.s[0]) / (n - 1) as f64
+        } else {
+            0.0
+        }
+    };
+    surfaces
+        .iter()
+        .enumerate()
+        .map(|(a, sa)| {
+            let mut out = [None, None];
+            for (end, (ya, da)) in ends(sa).into_iter().enumerate() {
+                for (b, sb) in surfaces.iter().enumerate() {
+                    if a == b {
+                        continue;
+                    }
+                    let ds = spacing(sa).max(spacing(sb));
+                    let tol_y = 2.0 * ds / 75f64.to_radians().cos();
+                    let tol_angle = (2.0 * ds / 1e-3).max(0.05);
+                    if ends(sb)
+                        .iter()
+                        .any(|(yb, db)| (ya - yb).abs() <= tol_y && (da - db).abs() <= tol_angle)
+                    {
+                        out[end] = Some(b);
+                        break;
+                    }
+                }
+            }
+            out
+        })
+        .collect()
 }
 
 /// What fixes the normal problem.
@@ -241,6 +311,28 @@ fn choice<T: Copy>(case: &CaseFile, key: &str, value: &str, options: &[(&str, T)
                 .join(", ")
         ),
     }
+}
+
+/// The first shift, on the grid `j · step` from 0 toward `shift` \[m\] (and
+/// `shift` itself), at which the primary contact of `side` is a flange
+/// contact (`ContactPoint::flange`): the flange-contact shift x_f to within
+/// one step, if the wheelset's shift toward that wheel reaches it. Only
+/// shifts toward the wheel's own rail are scanned (σ·shift > 0).
+fn flange_onset_before(solver: &ContactSolver, shift: f64, side: Side, step: f64) -> Result<Option<f64>> {
+    if side.sign() * shift <= 0.0 {
+        return Ok(None);
+    }
+    let n = (shift.abs() / step).floor() as usize;
+    let shifts = (1..=n)
+        .map(|j| shift.signum() * j as f64 * step)
+        .chain(std::iter::once(shift));
+    for y in shifts {
+        let row = solver.solve(y)?;
+        if !row.contacts(side).is_empty() && row.primary(side).flange {
+            return Ok(Some(y));
+        }
+    }
+    Ok(None)
 }
 
 /// Reads and validates `[contact]` with the sections its gap needs.
@@ -428,9 +520,41 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
             if let Some(m) = &p.max_gap {
                 options.max_gap = case.positive("contact.profiles", "max_gap", m, Dimension::Length)?;
             }
-            let surfaces = gap_surfaces(&solver, shift, side, &options)
+            // the geometry table's range ([geometry] shift_min … shift_max) bounds the shift
+            if !(g.table.y_min..=g.table.y_max).contains(&shift) {
+                bail!(
+                    "{}: {:.3} mm lies outside the contact-geometry range {:.3} … {:.3} mm ([geometry] shift_min … shift_max); widen that range if the shift is meant",
+                    case.at("contact.profiles", "shift"),
+                    shift * 1e3,
+                    g.table.y_min * 1e3,
+                    g.table.y_max * 1e3
+                );
+            }
+            let row = solver
+                .solve(shift)
+                .with_context(|| case.at("contact.profiles", "shift"))?;
+            if let Some(onset) = flange_onset_before(&solver, shift, side, g.table.y_step)? {
+                eprintln!(
+                    "warning: {}: {:.3} mm is beyond the flange-contact shift x_f ≈ {:.3} mm of the {} wheel (its primary contact is on the flange from there on; the wheel climbs its rail, and beyond the flange tip it derails)",
+                    case.at("contact.profiles", "shift"),
+                    shift * 1e3,
+                    onset * 1e3,
+                    geometry::side_name(side)
+                );
+            }
+            let surfaces = gap_surfaces_for_row(&solver, &row, side, &options)
                 .with_context(|| case.at("contact.profiles", "shift / side"))?;
-            (GapKind::Profiles { surfaces, shift, side }, load_from_contact()?)
+            let cuts = region_cuts(&surfaces);
+            (
+                GapKind::Profiles {
+                    surfaces,
+                    shift,
+                    side,
+                    cuts,
+                    allow_joined: p.allow_joined_regions.unwrap_or(false),
+                },
+                load_from_contact()?,
+            )
         }
     };
     // the grid
@@ -568,7 +692,7 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
             let d = |key: &str, raw: &Option<RawQuantity>, dim: Dimension, limit: f64| -> Result<f64> {
                 let v = case.optional("contact", key, raw, dim, 0.0)?;
                 if !(v.is_finite() && v.abs() <= limit) {
-                    bail!("{}: |{v}| is beyond the accepted {limit:e}", case.at("contact", key));
+                    bail!("{}: {v:e} is beyond the accepted ±{limit:e}", case.at("contact", key));
                 }
                 Ok(v)
             };
@@ -593,7 +717,7 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
                     let q = |key: &str, raw: &Option<RawQuantity>, dim| -> Result<f64> {
                         let v = case.optional("contact", key, raw, dim, 0.0)?;
                         if !(v.is_finite() && v.abs() < 1.0) {
-                            bail!("{}: expected a small finite value, got {v}", case.at("contact", key));
+                            bail!("{}: expected a small finite value, got {v:e}", case.at("contact", key));
                         }
                         Ok(v)
                     };
@@ -626,15 +750,16 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
                 };
                 if !f.is_finite() || f == 0.0 {
                     bail!(
-                        "{}: a non-zero finite force is expected, got {f} N",
+                        "{}: a non-zero finite force is expected, got {f:e} N",
                         case.at("contact", key)
                     );
                 }
                 if let LoadSpec::Load(n) = load {
                     if f.abs() >= mu * n {
                         bail!(
-                            "{}: |{f}| N is not below μN = {} N: the bodies would slide",
+                            "{}: the magnitude {:.4e} N is not below μN = {:.4e} N: the bodies would slide",
                             case.at("contact", key),
+                            f.abs(),
                             mu * n
                         );
                     }
@@ -682,6 +807,58 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
     })
 }
 
+/// The ratio p_max/G above which a result is flagged: the half-space
+/// theory is linear elasticity under small strains, and p_max/G = 0.1 is
+/// already some 10 × the yield pressure of rail steel (p_max ≈ 1–2 GPa for
+/// G ≈ 80 GPa in service).
+pub const PLAUSIBLE_PRESSURE_RATIO: f64 = 0.1;
+
+/// Warnings on stderr for results the theory does not cover: contact
+/// accepted across an inter-region cut, and p_max/G above
+/// [`PLAUSIBLE_PRESSURE_RATIO`], naming the key that sets the load.
+fn warn_plausibility(file: &CaseFile, case: &ContactCase, results: &[PatchResult], all: &[PatchTotals]) {
+    for r in results {
+        if let Some(c) = &r.cut {
+            eprintln!(
+                "warning: {}: the contact of {} reaches the cut toward the region at contact angle {:.2}° (gap at the cut {:.4e} m, approach {:.4e} m): the regions join into one contact that a planar half-space cannot represent; accepted by allow_joined_regions, marked \"cut_contact\": true",
+                file.at("contact.profiles", "allow_joined_regions"),
+                r.spec.label,
+                c.other_angle.to_degrees(),
+                c.gap_at_cut,
+                c.approach
+            );
+        }
+    }
+    let g = case.body.shear_modulus;
+    let p_max = all.iter().map(|t| t.p_max).fold(0.0, f64::max);
+    if p_max > PLAUSIBLE_PRESSURE_RATIO * g {
+        let at = match (&case.gap, case.load) {
+            (GapKind::Hertz { .. }, _) => file.at("hertz", "normal_load"),
+            (_, LoadSpec::Approach(_)) => file.at("contact", "approach"),
+            (_, LoadSpec::Load(_)) => file.at("contact", "normal_load"),
+        };
+        eprintln!(
+            "warning: {at}: p_max = {p_max:.4e} Pa is {:.3} G (G = {g:.4e} Pa), above the {PLAUSIBLE_PRESSURE_RATIO} G of small-strain elastic contact: the load or approach is implausible",
+            p_max / g
+        );
+    }
+}
+
+/// Deletes from `dir` the files a previous run of this command wrote
+/// ([`output::is_output_name`]) so that a reused folder holds no stale patch.
+fn remove_stale_outputs(dir: &Path) -> Result<()> {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return Ok(());
+    };
+    for e in entries.flatten() {
+        let name = e.file_name();
+        if name.to_str().is_some_and(output::is_output_name) && e.file_type().is_ok_and(|t| t.is_file()) {
+            std::fs::remove_file(e.path()).with_context(|| format!("removing the stale {}", e.path().display()))?;
+        }
+    }
+    Ok(())
+}
+
 pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     let file = CaseFile::load(path)?;
     let case = load_case(&file)?;
@@ -702,9 +879,11 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     let results = solve(&case).with_context(|| file.path.display().to_string())?;
     bar.finish_and_clear();
     let files = output::outputs(&case, &results)?;
-    let dir = common.out_dir(&path.to_string_lossy());
-    files.write_and_tell(&dir, common.json)?;
     let all: Vec<PatchTotals> = results.iter().map(|r| totals(&case, r)).collect();
+    warn_plausibility(&file, &case, &results, &all);
+    let dir = common.out_dir(&path.to_string_lossy());
+    remove_stale_outputs(&dir)?;
+    files.write_and_tell(&dir, common.json)?;
     if common.json {
         if matches!(case.gap, GapKind::Profiles { .. }) {
             say(serde_json::to_string_pretty(&all)?);

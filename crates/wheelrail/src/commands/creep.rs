@@ -148,7 +148,7 @@ pub fn build_models(
             "heuristic" => Box::new(Heuristic),
             "fastsim" => Box::new(fastsim),
             "polach" => Box::new(polach),
-            "exact" => Box::new(exact),
+            "exact" => Box::new(exact.clone()),
             other => bail!(
                 "{}: unknown creep model \"{other}\"; expected one of {}",
                 case.at("creep", &format!("models[{i}]")),
@@ -385,7 +385,7 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
     };
     let ec = c.exact.as_ref();
     let mut exact = Exact::default();
-    // default: the model's own 40 × 40 (wheelrail_contact::exact::model)
+    // default: the model's own 64 × 64 (wheelrail_contact::exact::model)
     exact.grid = ExactGrid {
         nx: ec.and_then(|e| e.nx).unwrap_or(exact.grid.nx),
         ny: ec.and_then(|e| e.ny).unwrap_or(exact.grid.ny),
@@ -413,7 +413,7 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
             );
         }
     }
-    let models = build_models(case, &names, fastsim, polach, exact)?;
+    let models = build_models(case, &names, fastsim, polach, exact.clone())?;
     let listed = |name: &str| models.iter().any(|m| m.name() == name);
     for (section, given, model) in [
         ("creep.fastsim", c.fastsim.is_some(), "fastsim"),
@@ -438,7 +438,7 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
         for (key, v) in [("from", s.from), ("to", s.to)] {
             if v.abs() > limit {
                 bail!(
-                    "{}: |{v}| is beyond the accepted {limit:e}",
+                    "{}: {v:e} is beyond the accepted ±{limit:e}",
                     case.at("creep.sweep", key)
                 );
             }
@@ -446,7 +446,7 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
     }
     let check = |section: &str, key: &str, v: f64, limit: f64| -> Result<()> {
         if v.abs() > limit {
-            bail!("{}: |{v}| is beyond the accepted {limit:e}", case.at(section, key));
+            bail!("{}: {v:e} is beyond the accepted ±{limit:e}", case.at(section, key));
         }
         Ok(())
     };

@@ -70,6 +70,9 @@ pub struct PatchTotals {
     pub residual_tangential: Option<f64>,
     /// where the patch sits (profiles gap)
     pub surface: Option<SurfaceInfo>,
+    /// the contact reaches the cut between two contact regions (accepted
+    /// with `[contact.profiles] allow_joined_regions = true`)
+    pub cut_contact: bool,
 }
 
 /// The totals of a solved patch.
@@ -141,6 +144,7 @@ pub fn totals(case: &ContactCase, r: &PatchResult) -> PatchTotals {
         residual_normal: n.map_or(0.0, |n| n.residual),
         residual_tangential: t.map(|t| t.residual),
         surface: r.spec.surface.clone(),
+        cut_contact: r.cut.is_some(),
     }
 }
 
@@ -416,6 +420,26 @@ pub fn traction_svg(p: &NormalPatch, t: &TangentialSolution, title: &str) -> Res
         &outlines(p, Some(t)),
         None,
     )
+}
+
+/// True for the names of the files [`outputs`] writes: `grid.csv`,
+/// `pressure.svg`, `traction.svg`, and `pressure_K.svg`, `traction_K.svg`
+/// for patch K (several patches).
+pub fn is_output_name(name: &str) -> bool {
+    if name == "grid.csv" {
+        return true;
+    }
+    let Some(stem) = name.strip_suffix(".svg") else {
+        return false;
+    };
+    ["pressure", "traction"].iter().any(|base| {
+        stem.strip_prefix(base).is_some_and(|rest| {
+            rest.is_empty()
+                || rest
+                    .strip_prefix('_')
+                    .is_some_and(|k| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()))
+        })
+    })
 }
 
 /// All output files of a solved case, computed before anything is written.

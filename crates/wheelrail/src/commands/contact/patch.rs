@@ -204,6 +204,8 @@ fn solve_on(
 /// pressure: every edge, except a lateral one that lies at the end of the
 /// sampled gap surface (`ends`), where the gap itself ends (the next
 /// contact region's plane, or a body no longer a graph over the plane).
+/// Contact that reaches an inter-region cut is caught after the normal
+/// solve instead (`cut_contact`, refused by [`solve`] unless allowed).
 fn touches_edge(p: &NormalPatch, ends: Option<(f64, f64)>) -> bool {
     let g = &p.grid;
     let tol = 1e-9 * (g.dy * g.ny as f64);
@@ -372,7 +374,9 @@ pub fn patches(case: &ContactCase) -> Vec<PatchSpec> {
             vertical: 1.0,
             surface: None,
         }],
-        GapKind::Profiles { surfaces, shift, side } => surfaces
+        GapKind::Profiles {
+            surfaces, shift, side, ..
+        } => surfaces
             .iter()
             .enumerate()
             .map(|(k, s)| {
@@ -637,6 +641,69 @@ pub struct PatchResult {
     pub tangential: Option<TangentialSolution>,
     /// the rigid shift used (transient shift)
     pub shift: Option<RigidShift>,
+    /// the contact reaches an inter-region cut of the `profiles` gap
+    /// (accepted with `[contact.profiles] allow_joined_regions = true`)
+    pub cut: Option<CutContact>,
+}
+
+/// Contact that reaches the cut between two contact regions of the
+/// `profiles` gap: there the two regions join into one contact that one
+/// planar half-space per region cannot represent.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CutContact {
+    /// contact angle of this patch's region \[rad\]
+    pub angle: f64,
+    /// contact angle of the region beyond the cut \[rad\]
+    pub other_angle: f64,
+    /// undeformed gap h0 at the cut (x = 0, normal to this patch's plane) \[m\]
+    pub gap_at_cut: f64,
+    /// this patch's normal approach \[m\]
+    pub approach: f64,
+    /// elements in contact in the grid row at the cut
+    pub elements_at_cut: usize,
+}
+
+/// The first cut end of a `profiles` patch that its contact reaches: an
+/// element in contact in the grid row at the cut, or an undeformed gap at
+/// the cut below the approach (so that the bodies interpenetrate there
+/// before deformation and the contact continues beyond the cut).
+fn cut_contact(case: &ContactCase, k: usize, spec: &PatchSpec, p: &NormalPatch) -> Option<CutContact> {
+    let GapKind::Profiles { surfaces, cuts, .. } = &case.gap else {
+        return None;
+    };
+    let Shape::Surface(s) = &spec.shape else {
+        return None;
+    };
+    let g = &p.grid;
+    let tol = 1e-9 * (g.dy * g.ny as f64);
+    let (y_lo, y_hi) = (g.y_min, g.y_min + g.ny as f64 * g.dy);
+    let n = s.s.len();
+    for (end, other) in cuts.get(k)?.iter().enumerate() {
+        let Some(other) = other else { continue };
+        let idx = if end == 0 { 0 } else { n - 1 };
+        let y_cut = s.patch_y(s.s[idx]);
+        let row = if (y_cut - y_lo).abs() <= tol {
+            Some(0)
+        } else if (y_cut - y_hi).abs() <= tol {
+            Some(g.ny - 1)
+        } else {
+            None
+        };
+        let elements_at_cut = row.map_or(0, |j| {
+            (0..g.nx).filter(|&i| p.normal.pressure[g.index(i, j)] > 0.0).count()
+        });
+        let gap_at_cut = s.h0[idx];
+        if elements_at_cut > 0 || (p.normal.n_contact > 0 && gap_at_cut < p.normal.approach) {
+            return Some(CutContact {
+                angle: s.angle,
+                other_angle: surfaces[*other].angle,
+                gap_at_cut,
+                approach: p.normal.approach,
+                elements_at_cut,
+            });
+        }
+    }
+    None
 }
 
 /// Solves a validated case: every patch, normal then tangential.
@@ -644,8 +711,25 @@ pub fn solve(case: &ContactCase) -> Result<Vec<PatchResult>> {
     let specs = patches(case);
     let normals = solve_normals(case, &specs)?;
     let single = specs.len() == 1;
+    let allow_joined = matches!(case.gap, GapKind::Profiles { allow_joined: true, .. });
+    let mut cut = Vec::with_capacity(specs.len());
+    for (k, (spec, normal)) in specs.iter().zip(&normals).enumerate() {
+        let c = normal.as_ref().and_then(|p| cut_contact(case, k, spec, p));
+        if let (Some(c), false) = (c, allow_joined) {
+            bail!(
+                "[contact.profiles] shift: the contact of {} reaches the cut toward the region at contact angle {:.2}° (this region {:.2}°): the undeformed gap at the cut is {:.4e} m against the approach {:.4e} m ({} elements in contact in the grid row at the cut), so the two regions join into one contact that a planar half-space per region cannot represent; choose another shift, or set [contact.profiles] allow_joined_regions = true to accept it with a warning",
+                spec.label,
+                c.other_angle.to_degrees(),
+                c.angle.to_degrees(),
+                c.gap_at_cut,
+                c.approach,
+                c.elements_at_cut
+            );
+        }
+        cut.push(c);
+    }
     let mut out = Vec::new();
-    for (spec, normal) in specs.into_iter().zip(normals) {
+    for ((spec, normal), cut) in specs.into_iter().zip(normals).zip(cut) {
         let (tangential, shift) = match &normal {
             Some(p) if p.normal.n_contact > 0 => match solve_tangential(case, p, single)? {
                 Some((t, s)) => (Some(t), s),
@@ -658,6 +742,7 @@ pub fn solve(case: &ContactCase) -> Result<Vec<PatchResult>> {
             normal,
             tangential,
             shift,
+            cut,
         });
     }
     Ok(out)
