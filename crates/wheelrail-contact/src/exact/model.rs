@@ -281,9 +281,21 @@ impl Exact {
         })
     }
 
-    /// The grid and gap for an elliptic patch (module docs).
+    /// The grid and gap for an elliptic patch (module docs). On coarse
+    /// grids the margin is raised per axis to at least 2/(n − 2), so that
+    /// the discrete contact (which reaches about one element beyond the
+    /// ellipse) stays off the edge elements: with the default 0.1 this
+    /// changes nothing from 22 elements up; below, a grid of 8 or 14
+    /// elements would otherwise always end in `ContactAtGridEdge`.
     pub fn ellipse_gap(&self, e: &EllipticPatch) -> Result<(Grid, Vec<f64>), ExactError> {
-        let (ax, by) = (e.a * (1.0 + self.margin), e.b * (1.0 + self.margin));
+        let margin = |n: usize| {
+            if n > 2 {
+                self.margin.max(2.0 / (n as f64 - 2.0))
+            } else {
+                self.margin
+            }
+        };
+        let (ax, by) = (e.a * (1.0 + margin(self.grid.nx)), e.b * (1.0 + margin(self.grid.ny)));
         let grid = Grid::new(self.grid.nx, self.grid.ny, -ax, ax, -by, by)?;
         let (ca, cb) = hertz_gap_coefficients(e.a, e.b, e.normal_load, e.shear_modulus, e.poisson_ratio);
         if !(ca.is_finite() && cb.is_finite()) {
