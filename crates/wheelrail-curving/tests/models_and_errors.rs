@@ -10,29 +10,9 @@
 //! (two-point at the tread jump) and 100 m (flange).
 mod common;
 
+use common::{op, problem};
 use wheelrail_contact::creep::{CreepModel, Fastsim, FastsimGrid, Heuristic, Polach};
 use wheelrail_curving::*;
-
-fn problem<'a>(geometry: &'a CurvingGeometry, model: &'a dyn CreepModel) -> CurvingProblem<'a> {
-    CurvingProblem {
-        geometry,
-        load: WheelsetLoad::new(100e3),
-        friction: 0.3,
-        model,
-        newton: NewtonOptions::default(),
-        terms: Terms::default(),
-        validity: Validity::default(),
-    }
-}
-
-fn op(radius: f64) -> Operating {
-    Operating {
-        speed: 20.0,
-        radius,
-        direction: CurveDirection::Right,
-        superelevation: 0.0,
-    }
-}
 
 #[test]
 fn fastsim_and_polach_points_are_in_equilibrium() {

@@ -9,36 +9,16 @@
 //! no cant; R = 300 m (two-point at the 4.85 mm tread jump), 100 m (flange).
 mod common;
 
+use common::{op, problem};
 use wheelrail_contact::creep::Heuristic;
 use wheelrail_curving::*;
-
-fn problem(geometry: &CurvingGeometry) -> CurvingProblem<'_> {
-    CurvingProblem {
-        geometry,
-        load: WheelsetLoad::new(100e3),
-        friction: 0.3,
-        model: &Heuristic,
-        newton: NewtonOptions::default(),
-        terms: Terms::default(),
-        validity: Validity::default(),
-    }
-}
-
-fn op(radius: f64) -> Operating {
-    Operating {
-        speed: 20.0,
-        radius,
-        direction: CurveDirection::Right,
-        superelevation: 0.0,
-    }
-}
 
 /// Flange contact on the outer (left) wheel of a sharp right-hand curve:
 /// tread and flange Fx of opposite signs, both N > 0, x at the flange jump.
 #[test]
 fn flange_and_tread_longitudinal_forces_oppose() {
     let (table, geometry) = common::mbench();
-    let s = solve(&problem(geometry), &op(100.0), None).unwrap();
+    let s = solve(&problem(geometry, &Heuristic), &op(100.0), None).unwrap();
     let Regime::Flange { shift } = s.regime else {
         panic!("regime {:?}", s.regime)
     };
@@ -73,7 +53,7 @@ fn flange_and_tread_longitudinal_forces_oppose() {
 #[test]
 fn tread_jump_two_point_and_no_interpolation_across_jumps() {
     let (table, geometry) = common::mbench();
-    let s = solve(&problem(geometry), &op(300.0), None).unwrap();
+    let s = solve(&problem(geometry, &Heuristic), &op(300.0), None).unwrap();
     let Regime::TwoPointTread { shift } = s.regime else {
         panic!("regime {:?}", s.regime)
     };
@@ -129,7 +109,7 @@ fn tread_jump_two_point_and_no_interpolation_across_jumps() {
 #[test]
 fn tread_lift_gives_flange_only_wheel_climb() {
     let (table, geometry) = common::mbench();
-    let mut p = problem(geometry);
+    let mut p = problem(geometry, &Heuristic);
     p.friction = 0.7;
     let ops: Vec<Operating> = [100.0, 60.0, 40.0]
         .iter()

@@ -4,8 +4,11 @@
 #![allow(dead_code)]
 
 use std::sync::OnceLock;
+use wheelrail_contact::creep::CreepModel;
 use wheelrail_core::{Material, MaterialPair};
-use wheelrail_curving::CurvingGeometry;
+use wheelrail_curving::{
+    CurveDirection, CurvingGeometry, CurvingProblem, NewtonOptions, Operating, Terms, Validity, WheelsetLoad,
+};
 use wheelrail_geometry::{contact_table, ContactSolver, ContactTable, SearchOptions, TableOptions, Track, Wheelset};
 use wheelrail_profile::{builtin, Profile};
 
@@ -91,4 +94,28 @@ pub fn cone() -> &'static (ContactTable, CurvingGeometry) {
         let geometry = CurvingGeometry::new(&solver, &table, &steel()).unwrap();
         (table, geometry)
     })
+}
+
+/// The tests' wheelset problem: W = 100 kN, μ = 0.3, default solver
+/// options, terms and validity, with the given creep model.
+pub fn problem<'a>(geometry: &'a CurvingGeometry, model: &'a dyn CreepModel) -> CurvingProblem<'a> {
+    CurvingProblem {
+        geometry,
+        load: WheelsetLoad::new(100e3),
+        friction: 0.3,
+        model,
+        newton: NewtonOptions::default(),
+        terms: Terms::default(),
+        validity: Validity::default(),
+    }
+}
+
+/// A right-hand curve of `radius` \[m\] at 20 m/s without cant.
+pub fn op(radius: f64) -> Operating {
+    Operating {
+        speed: 20.0,
+        radius,
+        direction: CurveDirection::Right,
+        superelevation: 0.0,
+    }
 }
