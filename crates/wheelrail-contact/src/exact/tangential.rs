@@ -328,14 +328,7 @@ pub fn solve_rolling(
     creepage: Creepage,
     options: &TangentialOptions,
 ) -> Result<TangentialSolution, ExactError> {
-    for v in [creepage.xi, creepage.eta, creepage.phi] {
-        if !v.is_finite() {
-            return Err(ExactError::NonFiniteInput {
-                index: usize::MAX,
-                value: v,
-            });
-        }
-    }
+    all_finite([creepage.xi, creepage.eta, creepage.phi])?;
     options.validate()?;
     // T2a: the spin part of w_y at x + f·dx (CONTACT's facphi)
     let x_offset = options.spin_offset * influence.grid().dx;
@@ -346,6 +339,18 @@ pub fn solve_rolling(
         )
     };
     solve(influence, pressure, friction, Kind::Rolling, &rigid, options)
+}
+
+/// The three scalars of a creepage or a rigid shift are finite
+/// (`NonFiniteInput` with index `usize::MAX`: not a field element).
+fn all_finite(values: [f64; 3]) -> Result<(), ExactError> {
+    match values.into_iter().find(|v| !v.is_finite()) {
+        Some(value) => Err(ExactError::NonFiniteInput {
+            index: usize::MAX,
+            value,
+        }),
+        None => Ok(()),
+    }
 }
 
 /// Transient shift from rest: rigid shift and rotation `shift` of the
@@ -361,14 +366,7 @@ pub fn solve_shift(
     shift: RigidShift,
     options: &TangentialOptions,
 ) -> Result<TangentialSolution, ExactError> {
-    for v in [shift.sx, shift.sy, shift.rotation] {
-        if !v.is_finite() {
-            return Err(ExactError::NonFiniteInput {
-                index: usize::MAX,
-                value: v,
-            });
-        }
-    }
+    all_finite([shift.sx, shift.sy, shift.rotation])?;
     let rigid = |x: f64, y: f64| (shift.sx - shift.rotation * y, shift.sy + shift.rotation * x);
     solve(influence, pressure, friction, Kind::Shift, &rigid, options)
 }
