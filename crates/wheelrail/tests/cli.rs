@@ -2,19 +2,14 @@
 //! that name the file/line/key, the JSON keys the issue specifies, and no
 //! half-written output on failure.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_wheelrail"))
-}
+use common::{bin, fails_with, json, repo, run};
+use std::path::PathBuf;
+use std::process::Output;
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().current_dir(repo()).args(args).output().expect("run wheelrail")
+fn tmp(name: &str) -> PathBuf {
+    common::tmp("cli", name)
 }
 
 /// Runs with `--out` in a fresh temporary folder, so tests never write into the repo.
@@ -28,18 +23,6 @@ fn run_out(name: &str, args: &[&str]) -> Output {
     let o = run(&all);
     let _ = std::fs::remove_dir_all(&d);
     o
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("wheelrail-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn json(o: &Output) -> serde_json::Value {
-    assert!(o.status.success(), "stderr: {}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).expect("stdout is one JSON document")
 }
 
 #[test]
@@ -134,16 +117,6 @@ fn reproduce_writes_the_report() {
     let left: Vec<_> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(left.len(), 1, "{left:?}");
     std::fs::remove_dir_all(&d).unwrap();
-}
-
-fn fails_with(args: &[&str], cwd: &Path, needles: &[&str]) {
-    let o = bin().current_dir(cwd).args(args).output().unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "exit status for {args:?}; stderr {err}");
-    assert!(!err.contains("panicked"), "{err}");
-    for n in needles {
-        assert!(err.contains(n), "'{n}' not in: {err}");
-    }
 }
 
 #[test]

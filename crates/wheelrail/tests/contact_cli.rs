@@ -4,19 +4,15 @@
 //! Hertz, an independent method), the transient shift follows Mindlin's
 //! closed form, and bad cases exit 1 naming the key and write nothing.
 
+mod common;
+
+use common::{fails_with, json, repo};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("wheelrail-contact-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::tmp("contact", name)
 }
 
 /// Runs `wheelrail` in the repository with `--out` in a fresh temporary folder.
@@ -32,11 +28,6 @@ fn run_out(name: &str, args: &[&str]) -> (Output, PathBuf) {
         .output()
         .expect("run wheelrail");
     (o, d)
-}
-
-fn json(o: &Output) -> Value {
-    assert!(o.status.success(), "stderr: {}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).expect("stdout is one JSON document")
 }
 
 fn f(v: &Value, key: &str) -> f64 {
@@ -271,20 +262,6 @@ fn approach_route_and_example2_shape() {
     assert!(f(&v, "y_centroid") < 0.0);
     std::fs::remove_dir_all(&d3).unwrap();
     std::fs::remove_dir_all(&d).unwrap();
-}
-
-fn fails_with(args: &[&str], cwd: &Path, needles: &[&str]) {
-    let o = Command::new(env!("CARGO_BIN_EXE_wheelrail"))
-        .current_dir(cwd)
-        .args(args)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "exit status for {args:?}; stderr {err}");
-    assert!(!err.contains("panicked"), "{err}");
-    for n in needles {
-        assert!(err.contains(n), "'{n}' not in: {err}");
-    }
 }
 
 /// Bad cases exit with status 1, name the file and the `[section] key`, and

@@ -3,31 +3,13 @@
 //! solver's residual tolerance, bad cases exit 1 naming the file and key and
 //! write nothing, and a left-hand curve mirrors a right-hand one.
 
+mod common;
+
+use common::{json, repo, run};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_wheelrail"))
-}
-
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("wheelrail-curve-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn run(args: &[&str]) -> Output {
-    bin().current_dir(repo()).args(args).output().expect("run wheelrail")
-}
-
-fn json(o: &Output) -> serde_json::Value {
-    assert!(o.status.success(), "stderr: {}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).expect("stdout is one JSON document")
+    common::tmp("curve", name)
 }
 
 /// The solver's residual tolerance on the scaled residuals (forces / W,
@@ -310,13 +292,7 @@ fn left_hand_curve_mirrors_the_right_hand_one() {
 }
 
 fn fails_with(args: &[&str], needles: &[&str]) {
-    let o = run(args);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "exit status for {args:?}; stderr {err}");
-    assert!(!err.contains("panicked"), "{err}");
-    for n in needles {
-        assert!(err.contains(n), "'{n}' not in: {err}");
-    }
+    common::fails_with(args, &repo(), needles)
 }
 
 /// Bad cases exit with status 1, name the file and the `[section] key`,
