@@ -70,6 +70,17 @@
 //! Patches above [`CACHE_MAX_ELEMENTS`] (256 × 256) are not cached.
 //! [`Exact::cache_statistics`] counts hits and misses.
 //!
+//! **Warm start.** With [`Exact::warm_start`] (off by default) each rolling
+//! solve starts from the traction last solved on the same grid (exact bit
+//! patterns of counts, element sizes and origin; the last
+//! [`CACHE_ENTRIES`] grids are remembered in the cache) instead of the
+//! nested coarse-grid start ([`super::tangential::solve_rolling_from`]).
+//! That is the curving solver's case: its Jacobian columns change one
+//! unknown by 1e-4 of its scale, and its patches keep their grid between
+//! Newton iterates. The converged traction is the same to the solver's
+//! tolerance, but not bit for bit: with a warm start a result depends on
+//! what was solved before on that grid.
+//!
 //! # References
 //!
 //! - J.J. Kalker, *Three-Dimensional Elastic Bodies in Rolling Contact*,
@@ -81,7 +92,9 @@ use super::gap;
 use super::grid::Grid;
 use super::influence::{HalfSpace, Influence};
 use super::normal::{solve_normal, NormalOptions, NormalSolution, NormalTarget};
-use super::tangential::{solve_rolling, ElementState, TangentialOptions, TangentialSolution};
+use super::tangential::{
+    solve_rolling, solve_rolling_from, ElementState, TangentialOptions, TangentialSolution, TractionStart,
+};
 use crate::creep::{
     CellState, ContactPatch, CreepForces, CreepInput, CreepModel, CreepSolution, Creepage, EllipticPatch, TractionCell,
     TractionField, TractionStrip,
@@ -234,6 +247,9 @@ pub struct Exact {
     pub tangential: TangentialOptions,
     /// prepared patches (module docs, "Cache"); clones share it
     pub cache: PatchCache,
+    /// start each rolling solve from the last traction solved on the same
+    /// grid (module docs, "Warm start"); off by default
+    pub warm_start: bool,
 }
 
 impl Default for Exact {
@@ -245,6 +261,7 @@ impl Default for Exact {
             normal: NormalOptions::default(),
             tangential: TangentialOptions::default(),
             cache: PatchCache::default(),
+            warm_start: false,
         }
     }
 }
@@ -434,14 +451,30 @@ impl Exact {
             }
         }
         let prepared = self.prepare_cached(&input.patch).map_err(creep_error)?;
-        let tangential = solve_rolling(
+        if !self.warm_start {
+            let tangential = solve_rolling(
+                &prepared.influence,
+                &prepared.normal.pressure,
+                input.friction,
+                input.creepage,
+                &self.tangential,
+            )
+            .map_err(creep_error)?;
+            return Ok((prepared, tangential));
+        }
+        let key = GridKey::of(&prepared.grid);
+        let start = self.cache.warm_start(&key);
+        let tangential = solve_rolling_from(
             &prepared.influence,
             &prepared.normal.pressure,
             input.friction,
             input.creepage,
             &self.tangential,
+            start.as_ref().map(|t| TractionStart { tx: &t.0, ty: &t.1 }),
         )
         .map_err(creep_error)?;
+        self.cache
+            .store_warm_start(key, Arc::new((tangential.tx.clone(), tangential.ty.clone())));
         Ok((prepared, tangential))
     }
 }
@@ -495,6 +528,28 @@ struct CacheInner {
     entries: Vec<(CacheKey, Arc<Prepared>)>,
     hits: usize,
     misses: usize,
+    /// the last traction (tx, ty) solved on each of the last
+    /// [`CACHE_ENTRIES`] grids, most recently used last ([`Exact::warm_start`])
+    warm: Vec<(GridKey, WarmTraction)>,
+}
+
+/// A traction field (tx, ty) \[Pa\] kept for a warm start.
+type WarmTraction = Arc<(Vec<f64>, Vec<f64>)>;
+
+/// A grid as exact bit patterns: counts, element sizes, origin.
+#[derive(Clone, Copy, PartialEq, Eq)]
+struct GridKey {
+    counts: (usize, usize),
+    bits: [u64; 4],
+}
+
+impl GridKey {
+    fn of(g: &Grid) -> GridKey {
+        GridKey {
+            counts: (g.nx, g.ny),
+            bits: [g.dx, g.dy, g.x_min, g.y_min].map(f64::to_bits),
+        }
+    }
 }
 
 impl PartialEq for PatchCache {
@@ -511,6 +566,32 @@ impl std::fmt::Debug for PatchCache {
 }
 
 impl PatchCache {
+    fn lock(&self) -> std::sync::MutexGuard<'_, CacheInner> {
+        self.0.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
+
+    /// The traction last solved on grid `key`, if any.
+    fn warm_start(&self, key: &GridKey) -> Option<WarmTraction> {
+        let inner = self.lock();
+        inner
+            .warm
+            .iter()
+            .rev()
+            .find(|(k, _)| k == key)
+            .map(|(_, t)| Arc::clone(t))
+    }
+
+    /// Keeps `traction` as the warm start of grid `key` (the last
+    /// [`CACHE_ENTRIES`] grids).
+    fn store_warm_start(&self, key: GridKey, traction: WarmTraction) {
+        let mut inner = self.lock();
+        inner.warm.retain(|(k, _)| *k != key);
+        inner.warm.push((key, traction));
+        while inner.warm.len() > CACHE_ENTRIES {
+            inner.warm.remove(0);
+        }
+    }
+
     /// Hits and misses so far (this cache and the models sharing it).
     pub fn statistics(&self) -> CacheStatistics {
         let inner = self.0.lock().unwrap_or_else(|poisoned| poisoned.into_inner());

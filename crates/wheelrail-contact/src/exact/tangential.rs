@@ -121,6 +121,13 @@
 //! the fine contact reaches column nx − 2: that column's coarse parent is
 //! the coarse grid's leading column, where contact is refused.
 //!
+//! **Warm start** ([`solve_rolling_from`]): Newton may instead start from
+//! a given traction on the same grid, e.g. the solution of a nearby
+//! creepage or pressure (a Newton iteration of the curving solver, whose
+//! Jacobian columns change one unknown by 1e-4 of its scale). The start
+//! is projected onto the current bound; if Newton does not converge from
+//! it, the solve is repeated from the nested start.
+//!
 //! **Failure modes.** The line search accepts the step α < 1/64 even
 //! when ‖F‖₂ grows (to leave a kink of the projection); if the best ‖F‖₂
 //! has not fallen (by 1e-6 relative) for [`STAGNATION_STEPS`] = 5
@@ -328,6 +335,35 @@ pub fn solve_rolling(
     creepage: Creepage,
     options: &TangentialOptions,
 ) -> Result<TangentialSolution, ExactError> {
+    solve_rolling_from(influence, pressure, friction, creepage, options, None)
+}
+
+/// A traction field to start the tangential solver from (a warm start):
+/// `tx`, `ty` \[Pa\] per element of the same grid (flat index), e.g. the
+/// [`TangentialSolution`] of a nearby creepage or pressure.
+#[derive(Clone, Copy, Debug)]
+pub struct TractionStart<'a> {
+    /// tx \[Pa\] on the wheel
+    pub tx: &'a [f64],
+    /// ty \[Pa\] on the wheel
+    pub ty: &'a [f64],
+}
+
+/// [`solve_rolling`] started from `start` instead of the coarse grid's
+/// solution (module docs, "Warm start"). The start is projected onto the
+/// traction bound of the current pressure; elements outside the contact
+/// area are ignored. A warm start changes only the iterations, never the
+/// converged solution (beyond the tolerance); if the warm-started Newton
+/// iteration does not converge, the solve is repeated from the usual
+/// (nested) start. A start of the wrong length is ignored.
+pub fn solve_rolling_from(
+    influence: &Influence,
+    pressure: &[f64],
+    friction: f64,
+    creepage: Creepage,
+    options: &TangentialOptions,
+    start: Option<TractionStart>,
+) -> Result<TangentialSolution, ExactError> {
     all_finite([creepage.xi, creepage.eta, creepage.phi])?;
     options.validate()?;
     // T2a: the spin part of w_y at x + f·dx (CONTACT's facphi)
@@ -338,7 +374,14 @@ pub fn solve_rolling(
             creepage.eta + creepage.phi * (x + x_offset),
         )
     };
-    solve(influence, pressure, friction, Kind::Rolling, &rigid, options)
+    let n = influence.grid().len();
+    if let Some(st) = start.filter(|st| st.tx.len() == n && st.ty.len() == n) {
+        match solve(influence, pressure, friction, Kind::Rolling, &rigid, options, Some(st)) {
+            Err(ExactError::NotConverged { .. }) => {}
+            other => return other,
+        }
+    }
+    solve(influence, pressure, friction, Kind::Rolling, &rigid, options, None)
 }
 
 /// The three scalars of a creepage or a rigid shift are finite
@@ -368,7 +411,7 @@ pub fn solve_shift(
 ) -> Result<TangentialSolution, ExactError> {
     all_finite([shift.sx, shift.sy, shift.rotation])?;
     let rigid = |x: f64, y: f64| (shift.sx - shift.rotation * y, shift.sy + shift.rotation * x);
-    solve(influence, pressure, friction, Kind::Shift, &rigid, options)
+    solve(influence, pressure, friction, Kind::Shift, &rigid, options, None)
 }
 
 fn solve(
@@ -378,6 +421,7 @@ fn solve(
     kind: Kind,
     rigid: &dyn Fn(f64, f64) -> (f64, f64),
     options: &TangentialOptions,
+    start: Option<TractionStart>,
 ) -> Result<TangentialSolution, ExactError> {
     options.validate()?;
     let grid = influence.grid();
@@ -413,10 +457,20 @@ fn solve(
         }
     }
     let mut solver = Solver::new(influence, pressure, friction, kind, grid, rigid, options);
-    if let Some(start) = coarse_start(influence, pressure, friction, kind, rigid, options) {
+    // the start: given (warm), or the coarse grid's solution (nested), or zero;
+    // `run` projects it onto the bound
+    let coarse;
+    let initial = match start {
+        Some(st) => Some((st.tx, st.ty)),
+        None => {
+            coarse = coarse_start(influence, pressure, friction, kind, rigid, options);
+            coarse.as_ref().map(|c| (c.0.as_slice(), c.1.as_slice()))
+        }
+    };
+    if let Some((tx, ty)) = initial {
         for (c, &k) in solver.elems.iter().enumerate() {
-            solver.t[2 * c] = start.0[k];
-            solver.t[2 * c + 1] = start.1[k];
+            solver.t[2 * c] = tx[k];
+            solver.t[2 * c + 1] = ty[k];
         }
     }
     // traction scale of the criterion: the bound μ p_max, or the traction
@@ -475,7 +529,7 @@ fn coarse_start(
         tolerance: options.tolerance.max(1e-4),
         ..*options
     };
-    let sol = solve(&coarse_influence, &p, friction, kind, rigid, &coarse_options).ok()?;
+    let sol = solve(&coarse_influence, &p, friction, kind, rigid, &coarse_options, None).ok()?;
     // bilinear interpolation between the coarse centres, from coarse
     // contact elements only (weights renormalised), so that the start is
     // smooth where the traction is
