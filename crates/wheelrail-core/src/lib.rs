@@ -6,6 +6,7 @@
 //! |---|---|
 //! | [`units`] | physical dimensions, unit names and the parsing of `"value unit"` strings into SI |
 //! | [`material`] | elastic materials and the combined constants of two bodies in contact |
+//! | [`numeric`] | scalar root finding: Illinois regula falsi with typed failures ([`numeric::illinois`], [`numeric::find_root`]), bisection, golden-section minimum |
 //!
 //! Everything inside wheelrail is SI and `f64`: metres, newtons, pascals,
 //! radians, seconds, kilograms. Conversion happens only where a number enters
@@ -13,6 +14,7 @@
 #![warn(missing_docs)]
 
 pub mod material;
+pub mod numeric;
 pub mod units;
 
 pub use material::{Material, MaterialPair};
