@@ -1,13 +1,16 @@
 //! # wheelrail-contact
 //!
-//! Contact mechanics of one wheel/rail contact patch: kernels that take
-//! numbers and return numbers (no I/O).
+//! Contact mechanics of wheel/rail contact patches: kernels that take
+//! numbers and return numbers (no I/O). Stands on `wheelrail-core` and, for
+//! the gap surfaces of real profiles, `wheelrail-geometry`.
 //!
 //! | module | holds |
 //! |---|---|
 //! | [`hertz`] | exact Hertz: [`hertz::ellipse`] (semi-axes, p0, approach; Carlson elliptic integrals), [`hertz::stresses`] (stresses under the centre, τ_max, τ_oct) |
 //! | [`kalker`] | Kalker's linear theory: [`kalker::coefficients`] (C11, C22, C23 from Table E.3 and its asymptotes), [`kalker::matrix`] (creep-force matrix, sign convention) |
 //! | [`creep`] | creep-force models behind one trait [`creep::CreepModel`]: [`creep::linear`], [`creep::heuristic`], [`creep::fastsim`], [`creep::polach`]; sign convention |
+//! | [`exact`] | Kalker's exact half-space theory by boundary elements: grid, influence, normal and tangential solvers |
+//! | [`problem`] | the wheel/rail contact problem on it: [`problem::shape`] (gap per patch), [`problem::extent`] (potential contact area), [`problem::sharing`] (load shared by a wheel's patches), [`problem::regions`] (region cuts), [`problem::force`] (tangential problem, force target), [`problem::onset`] (flange onset); typed [`problem::ProblemError`] |
 //! | [`literature`] | every published number used here, with its citation |
 //! | [`error`] | typed errors carrying the offending numbers |
 //!
@@ -39,6 +42,7 @@ pub mod exact;
 pub mod hertz;
 pub mod kalker;
 pub mod literature;
+pub mod problem;
 
 pub use error::{CreepError, HertzError, KalkerError};
 pub use hertz::{HertzEllipse, HertzGeometry, HertzSolution};

@@ -39,6 +39,10 @@
 //! far apart cannot touch under any realistic approach) and at the boundary
 //! between two separate contact regions (the mid-point, in wheel arc length,
 //! between their contact points).
+//! Each surface says why its grid ends on either side
+//! ([`GapSurface::ends`], [`SurfaceEnd`]): the cut toward region `k` of
+//! the same list, `max_gap`, `half_width`, a fold, or a profile's end; the
+//! two surfaces meeting at a cut name each other.
 //!
 //! # Contact regions
 //!
@@ -169,6 +173,41 @@ pub struct GapSurface {
     pub contact_s: Vec<f64>,
     /// `h0` at `contact_s`, evaluated on the curves (not interpolated) \[m\].
     pub contact_h0: Vec<f64>,
+    /// Why the grid ends: `[at s[0], at the last s]`.
+    pub ends: [SurfaceEnd; 2],
+}
+
+/// Why a [`GapSurface`]'s grid ends on one side.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case", tag = "reason")]
+pub enum SurfaceEnd {
+    /// The cut toward the neighbouring contact region (the wheel arc-length
+    /// midpoint between the two regions' contact points): the surface with
+    /// index `region` in the same list starts at the same wheel point.
+    Cut {
+        /// index of the neighbour surface in the list returned
+        region: usize,
+    },
+    /// The next grid point's gap exceeds [`GapOptions::max_gap`].
+    MaxGap,
+    /// The grid of [`GapOptions::half_width`] ends.
+    HalfWidth,
+    /// A body is no longer a graph over the plane (its surface turns by
+    /// ~90° relative to it: a flange flank, the gauge face), or the gap is
+    /// not finite.
+    Fold,
+    /// The wheel or rail profile ends.
+    ProfileEnd,
+}
+
+impl SurfaceEnd {
+    /// The neighbour region beyond a cut end, `None` for any other end.
+    pub fn cut_region(self) -> Option<usize> {
+        match self {
+            SurfaceEnd::Cut { region } => Some(region),
+            _ => None,
+        }
+    }
 }
 
 impl GapSurface {
@@ -274,14 +313,26 @@ pub fn gap_surfaces_for_row(
             .filter(|c| !std::ptr::eq(*c, reference))
             .collect();
         others.sort_by(|a, b| a.gap.total_cmp(&b.gap));
-        surfaces.push(surface(&bodies, row, side, reference, &others, (t_lo, t_hi), options)?);
+        surfaces.push(surface(&bodies, row, side, reference, &others, (t_lo, t_hi), k, options)?);
     }
-    // The region holding the primary (smallest-gap) contact first.
-    surfaces.sort_by(|a, b| {
-        let g = |s: &GapSurface| s.contact_h0.iter().copied().fold(f64::INFINITY, f64::min);
-        g(a).total_cmp(&g(b))
-    });
-    Ok(surfaces)
+    // The region holding the primary (smallest-gap) contact first; the cut
+    // ends renumbered from groups to positions in the sorted list.
+    let g = |s: &GapSurface| s.contact_h0.iter().copied().fold(f64::INFINITY, f64::min);
+    let mut order: Vec<usize> = (0..surfaces.len()).collect();
+    order.sort_by(|&a, &b| g(&surfaces[a]).total_cmp(&g(&surfaces[b])));
+    let mut position = vec![0; order.len()];
+    for (pos, &k) in order.iter().enumerate() {
+        position[k] = pos;
+    }
+    let mut sorted: Vec<GapSurface> = order.iter().map(|&k| surfaces[k].clone()).collect();
+    for s in &mut sorted {
+        for end in &mut s.ends {
+            if let SurfaceEnd::Cut { region } = end {
+                *region = position[*region];
+            }
+        }
+    }
+    Ok(sorted)
 }
 
 fn validate(o: &GapOptions) -> Result<(), GeometryError> {
@@ -425,28 +476,35 @@ impl Plane {
 const FOLD_SLOPE: f64 = 0.05;
 
 /// Arc length `t` near `t0` of a curve where its plane coordinate `s` is
-/// `target`, by Newton with steps limited to 1 mm; `None` where the curve
-/// ends or folds (tangent turned by ~90° relative to the plane).
-fn locate(eval: &dyn Fn(f64) -> Placed, plane: &Plane, length: f64, t0: f64, target: f64) -> Option<(f64, f64)> {
+/// `target`, by Newton with steps limited to 1 mm; the reason where the
+/// curve ends ([`SurfaceEnd::ProfileEnd`]) or folds (tangent turned by ~90°
+/// relative to the plane, or no convergence: [`SurfaceEnd::Fold`]).
+fn locate(
+    eval: &dyn Fn(f64) -> Placed,
+    plane: &Plane,
+    length: f64,
+    t0: f64,
+    target: f64,
+) -> Result<(f64, f64), SurfaceEnd> {
     let mut t = t0;
     for _ in 0..50 {
         let p = eval(t);
         let (s, n) = plane.coords(&p);
         let slope = (p.angle - plane.theta).cos();
         if slope < FOLD_SLOPE {
-            return None;
+            return Err(SurfaceEnd::Fold);
         }
         let step = ((target - s) / slope).clamp(-1e-3, 1e-3);
         if (target - s).abs() < 1e-13 {
-            return Some((t, n));
+            return Ok((t, n));
         }
         let next = t + step;
         if !(0.0..=length).contains(&next) {
-            return None;
+            return Err(SurfaceEnd::ProfileEnd);
         }
         t = next;
     }
-    None
+    Err(SurfaceEnd::Fold)
 }
 
 /// One grid point: `(t_w, t_r, h0, k, y_wheel, delta)`.
@@ -459,6 +517,7 @@ fn surface(
     reference: &ContactPoint,
     others: &[&ContactPoint],
     (t_lo, t_hi): (f64, f64),
+    group: usize,
     options: &GapOptions,
 ) -> Result<GapSurface, GeometryError> {
     let sigma = side.sign();
@@ -471,14 +530,14 @@ fn surface(
     let (lw, lr) = (bodies.wheel_length(), bodies.rail_length());
     let delta_ref = reference.delta;
     // Gap at plane coordinate s, from starting arc lengths (tw, tr).
-    let at = |s: f64, tw: f64, tr: f64| -> Option<GridPoint> {
+    let at = |s: f64, tw: f64, tr: f64| -> Result<GridPoint, SurfaceEnd> {
         let (tw, nw) = locate(&wheel, &plane, lw, tw, s)?;
         let (tr, nr) = locate(&rail, &plane, lr, tr, s)?;
         let (_, p) = bodies.wheel(tw);
         let r = bodies.solver.wheel(side).radius(p.z);
         let d = wrap(p.angle);
         let k = d.cos() / (r * (d - delta_ref).cos());
-        Some((tw, tr, nw - nr, k, p.s, d))
+        Ok((tw, tr, nw - nr, k, p.s, d))
     };
     let bad = |field: &'static str, value: f64| GeometryError::InvalidInput {
         field,
@@ -487,7 +546,7 @@ fn surface(
     };
     let tw0 = bodies.wheel_t_of(reference.y_wheel, reference.z_wheel);
     let tr0 = bodies.rail_t_of(reference.y_rail, reference.z_rail);
-    let origin = at(0.0, tw0, tr0).ok_or_else(|| bad("gap.reference_point", reference.y_wheel))?;
+    let origin = at(0.0, tw0, tr0).map_err(|_| bad("gap.reference_point", reference.y_wheel))?;
     // Exact h0 at the contact points this plane holds.
     let mut contact_s = vec![0.0];
     let mut contact_h0 = vec![origin.2];
@@ -499,7 +558,7 @@ fn surface(
         });
         let tw = bodies.wheel_t_of(c.y_wheel, c.z_wheel);
         let tr = bodies.rail_t_of(c.y_rail, c.z_rail);
-        let g = at(s, tw, tr).ok_or_else(|| bad("gap.contact_point", c.y_wheel))?;
+        let g = at(s, tw, tr).map_err(|_| bad("gap.contact_point", c.y_wheel))?;
         contact_s.push(s);
         contact_h0.push(g.2);
     }
@@ -508,21 +567,41 @@ fn surface(
     let ds = 2.0 * options.half_width / (n - 1) as f64;
     let grid = |i: usize| -options.half_width + i as f64 * ds;
     let i0 = ((options.half_width / ds).round() as usize).min(n - 1);
-    let accept = |g: &GridPoint| g.0 >= t_lo && g.0 <= t_hi && g.2 <= options.max_gap && g.2.is_finite();
+    // A grid point kept, or why the grid ends before it (a cut as the
+    // neighbouring group's index, remapped by the caller).
+    let accept = |g: Result<GridPoint, SurfaceEnd>| -> Result<GridPoint, SurfaceEnd> {
+        let g = g?;
+        if g.0 < t_lo {
+            Err(SurfaceEnd::Cut { region: group - 1 })
+        } else if g.0 > t_hi {
+            Err(SurfaceEnd::Cut { region: group + 1 })
+        } else if !g.2.is_finite() {
+            Err(SurfaceEnd::Fold)
+        } else if g.2 > options.max_gap {
+            Err(SurfaceEnd::MaxGap)
+        } else {
+            Ok(g)
+        }
+    };
     let mut points: Vec<Option<GridPoint>> = vec![None; n];
-    let first = at(grid(i0), origin.0, origin.1).filter(accept);
-    points[i0] = first;
-    if let Some(first) = first {
-        for dir in [-1i64, 1] {
+    let first = accept(at(grid(i0), origin.0, origin.1));
+    points[i0] = first.ok();
+    let mut ends = [first.err().unwrap_or(SurfaceEnd::HalfWidth); 2];
+    if let Ok(first) = first {
+        for (end, dir) in [(0, -1i64), (1, 1)] {
             let mut prev = first;
             let mut i = i0 as i64 + dir;
+            ends[end] = SurfaceEnd::HalfWidth;
             while (0..n as i64).contains(&i) {
-                match at(grid(i as usize), prev.0, prev.1).filter(accept) {
-                    Some(g) => {
+                match accept(at(grid(i as usize), prev.0, prev.1)) {
+                    Ok(g) => {
                         points[i as usize] = Some(g);
                         prev = g;
                     }
-                    None => break,
+                    Err(why) => {
+                        ends[end] = why;
+                        break;
+                    }
                 }
                 i += dir;
             }
@@ -549,6 +628,7 @@ fn surface(
         delta: kept.iter().map(|k| k.1 .5).collect(),
         contact_s,
         contact_h0,
+        ends,
     })
 }
 

@@ -65,7 +65,7 @@ pub mod wheelset;
 pub use conicity::equivalent_conicity;
 pub use error::{GeometryError, Misfit};
 pub use fit::Fit;
-pub use gap::{gap_surfaces, gap_surfaces_for_row, GapOptions, GapSurface};
+pub use gap::{gap_surfaces, gap_surfaces_for_row, GapOptions, GapSurface, SurfaceEnd};
 pub use search::{ContactPoint, ContactRow, ContactSolver, Placement, RollSource, RootRule, SearchOptions};
 pub use side::Side;
 pub use table::{conicity_with_jumps, contact_table, table_shifts, ContactTable, Jump, TableOptions};
