@@ -94,6 +94,7 @@ fn bench(c: &mut Criterion) {
             newton: NewtonOptions::default(),
             terms: Terms::default(),
             validity: Validity::default(),
+            patches: wheelrail_curving::PatchSource::Hertz,
         };
         report(name, &problem, &points);
         let mut group = c.benchmark_group("speed_sweep_100");

@@ -43,7 +43,8 @@
 use crate::error::CurvingError;
 use crate::geometry::{PointGeometry, REFERENCE_LOAD};
 use crate::operating::Operating;
-use crate::problem::CurvingProblem;
+use crate::patches::ContactKey;
+use crate::problem::{CurvingProblem, PatchSource};
 use crate::solution::{ContactKind, ContactResult, SpinMomentSource};
 use wheelrail_contact::creep::{CreepInput, Creepage, EllipticPatch};
 use wheelrail_contact::kalker::CreepMatrix;
@@ -138,13 +139,15 @@ const UNLOADED: f64 = 1e-9;
 fn contact(
     problem: &CurvingProblem,
     operating: &Operating,
-    side: Side,
+    key: ContactKey,
     p: &PointGeometry,
+    shift: f64,
     roll: f64,
     n: f64,
     yaw: f64,
     rho: f64,
 ) -> Result<ContactResult, CurvingError> {
+    let side = key.side;
     let sigma = side.sign();
     let s_c = operating.direction.sign();
     let inv_r = 1.0 / operating.radius;
@@ -182,6 +185,9 @@ fn contact(
         creepage,
         a: 0.0,
         b: 0.0,
+        patch: problem.patches.name(),
+        area: 0.0,
+        p_max: 0.0,
         wear_number: 0.0,
     };
     if !(n.is_finite()) {
@@ -191,6 +197,26 @@ fn contact(
         });
     }
     if n <= UNLOADED * problem.load.axle_load {
+        return Ok(out);
+    }
+    if let PatchSource::Profiles(patches) = problem.patches {
+        let f = patches.forces(key, p, shift, roll, n, problem.model, problem.friction, creepage)?;
+        // a model on a non-Hertzian patch gives its own Mz (the exact theory)
+        let Some(mz) = f.forces.mz else {
+            return Err(CurvingError::InvalidInput {
+                field: "contact_patch",
+                value: 0.0,
+                reason: "the creep model gives no spin moment on a profile patch",
+            });
+        };
+        out.fx = f.forces.fx;
+        out.fy = f.forces.fy;
+        out.mz = Some(mz);
+        out.mz_used = mz;
+        out.mz_source = SpinMomentSource::Model;
+        out.area = f.area;
+        out.p_max = f.p_max;
+        out.wear_number = (f.forces.fx * xi).abs() + (f.forces.fy * eta).abs() + (mz * phi).abs();
         return Ok(out);
     }
     let materials = problem.geometry.materials();
@@ -222,6 +248,8 @@ fn contact(
     out.mz_source = source;
     out.a = patch.a;
     out.b = patch.b;
+    out.area = std::f64::consts::PI * patch.a * patch.b;
+    out.p_max = 1.5 * n / out.area;
     out.wear_number = (f.fx * xi).abs() + (f.fy * eta).abs() + (mz_used * phi).abs();
     Ok(out)
 }
@@ -287,8 +315,15 @@ pub fn residuals(
             let [x, yaw, n_l, n_r, beta_dot] = *unknowns;
             let g = problem.geometry.at(branch, x)?;
             let rho = rho_of(beta_dot);
-            let l = contact(problem, operating, Side::Left, &g.left, g.roll, n_l, yaw, rho)?;
-            let r = contact(problem, operating, Side::Right, &g.right, g.roll, n_r, yaw, rho)?;
+            let key = |side| ContactKey {
+                two_point: false,
+                index: branch,
+                side,
+                point: 0,
+                split: false,
+            };
+            let l = contact(problem, operating, key(Side::Left), &g.left, x, g.roll, n_l, yaw, rho)?;
+            let r = contact(problem, operating, key(Side::Right), &g.right, x, g.roll, n_r, yaw, rho)?;
             (vec![l, r], x, g.roll, g.dz)
         }
         Equations::TwoPoint { jump } => {
@@ -300,14 +335,23 @@ pub fn residuals(
             let [yaw, n_in, n_out, n_other, beta_dot] = *unknowns;
             let rho = rho_of(beta_dot);
             let (inner, outer) = tp.inner_outer();
-            let ci = contact(problem, operating, tp.side, inner, tp.roll, n_in, yaw, rho)?;
-            let co = contact(problem, operating, tp.side, outer, tp.roll, n_out, yaw, rho)?;
+            let key = |side: Side, point| ContactKey {
+                two_point: true,
+                index: jump,
+                side,
+                point,
+                split: side == tp.side,
+            };
+            let (x, roll) = (tp.shift, tp.roll);
+            let ci = contact(problem, operating, key(tp.side, 0), inner, x, roll, n_in, yaw, rho)?;
+            let co = contact(problem, operating, key(tp.side, 1), outer, x, roll, n_out, yaw, rho)?;
             let cr = contact(
                 problem,
                 operating,
-                tp.side.other(),
+                key(tp.side.other(), 0),
                 &tp.other,
-                tp.roll,
+                x,
+                roll,
                 n_other,
                 yaw,
                 rho,

@@ -1,5 +1,6 @@
 //! Typed errors of the curving solver, carrying the offending numbers.
 
+use wheelrail_contact::problem::ProblemError;
 use wheelrail_contact::{CreepError, HertzError};
 use wheelrail_geometry::{GeometryError, Side};
 
@@ -118,4 +119,35 @@ pub enum CurvingError {
     /// The table has no contact rows to build the curving geometry from.
     #[error("the contact table has fewer than 2 rows")]
     EmptyTable,
+    /// No contact region of the profiles holds the contact point of the
+    /// equations (`contact_patch = "profiles"`).
+    #[error(
+        "no contact region of the {side} wheel's profile gap at shift {shift:.6e} m holds the contact point at \
+         y_wheel = {y_wheel:.6e} m"
+    )]
+    NoPatch {
+        /// the wheel
+        side: Side,
+        /// the shift \[m\]
+        shift: f64,
+        /// the contact point's wheel-profile coordinate \[m\]
+        y_wheel: f64,
+    },
+    /// The contact reaches the edge of its potential contact area even
+    /// after the area was found again (`contact_patch = "profiles"`).
+    #[error(
+        "the {side} contact's patch at shift {shift:.6e} m under N = {normal_force:.6e} N reaches the edge of its \
+         potential contact area after a refit"
+    )]
+    PatchTooSmall {
+        /// the wheel
+        side: Side,
+        /// the shift \[m\]
+        shift: f64,
+        /// the normal force \[N\]
+        normal_force: f64,
+    },
+    /// The wheel/rail contact problem on a profile patch failed.
+    #[error("contact problem: {0}")]
+    Problem(#[from] ProblemError),
 }

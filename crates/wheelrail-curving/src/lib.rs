@@ -12,7 +12,8 @@
 //! | [`geometry`] | [`CurvingGeometry`]: the contact table cut into branches at the jumps, Hertz ellipses; [`TwoPoint`] at each jump |
 //! | [`equations`] | creepages (eq 5.11) and the five residuals (eqs 3.41–3.51), [`residuals`] |
 //! | [`newton`] | Newton's method: forward differences, LU, line search, bounds |
-//! | [`problem`] | [`CurvingProblem`], [`NewtonOptions`], [`Terms`], [`Validity`] (the small-angle range a solution must lie in) |
+//! | [`problem`] | [`CurvingProblem`], [`NewtonOptions`], [`Terms`], [`Validity`] (the small-angle range a solution must lie in), [`PatchSource`] |
+//! | [`patches`] | [`ProfilePatches`]: each contact's non-Hertzian patch from the profiles' gap at the current shift |
 //! | [`solve`](mod@solve) | the regime logic, [`solve()`](fn@solve), [`sweep`] |
 //! | [`solution`] | [`CurvingSolution`], [`ContactResult`], [`WheelSummary`], [`Regime`] |
 //! | [`error`] | [`CurvingError`] |
@@ -35,6 +36,7 @@ pub mod error;
 pub mod geometry;
 pub mod newton;
 pub mod operating;
+pub mod patches;
 pub mod problem;
 pub mod solution;
 pub mod solve;
@@ -43,7 +45,8 @@ pub use equations::{residuals, Equations, Evaluation, Scales, EQUATION_NAMES};
 pub use error::CurvingError;
 pub use geometry::{CurvingGeometry, PointGeometry, TwoPoint, WheelsetGeometry};
 pub use operating::{CurveDirection, Operating, WheelsetLoad};
-pub use problem::{CurvingProblem, NewtonOptions, Terms, Validity};
+pub use patches::{ContactKey, ProfilePatches};
+pub use problem::{CurvingProblem, NewtonOptions, PatchSource, Terms, Validity};
 pub use solution::{ContactKind, ContactResult, CurvingSolution, Regime, SpinMomentSource, WheelSummary};
 pub use solve::{solve, sweep};
 pub use wheelrail_geometry::Side as Wheel;

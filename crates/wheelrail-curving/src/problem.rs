@@ -2,6 +2,7 @@
 
 use crate::geometry::CurvingGeometry;
 use crate::operating::WheelsetLoad;
+use crate::patches::ProfilePatches;
 use serde::Serialize;
 use wheelrail_contact::creep::CreepModel;
 
@@ -107,4 +108,30 @@ pub struct CurvingProblem<'a> {
     pub terms: Terms,
     /// the range of validity a solution must lie in
     pub validity: Validity,
+    /// where each contact's patch comes from
+    pub patches: PatchSource<'a>,
+}
+
+/// Where the creep model's patch of each contact comes from
+/// (docs/curving.md §10).
+#[derive(Clone, Copy, Debug, Default)]
+pub enum PatchSource<'a> {
+    /// the Hertz ellipse of the contact point's curvatures, `a, b ∝ N^(1/3)`
+    /// ([`crate::geometry`]); every model
+    #[default]
+    Hertz,
+    /// the real gap of the profiles at the current shift, one region per
+    /// contact ([`crate::patches`]); models that take a non-Hertzian patch
+    /// (`exact`)
+    Profiles(&'a ProfilePatches),
+}
+
+impl PatchSource<'_> {
+    /// `"hertz"` or `"profiles"` (the case-file value).
+    pub fn name(&self) -> &'static str {
+        match self {
+            PatchSource::Hertz => "hertz",
+            PatchSource::Profiles(_) => "profiles",
+        }
+    }
 }

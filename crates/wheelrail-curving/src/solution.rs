@@ -103,10 +103,18 @@ pub struct ContactResult {
     pub y_wheel: f64,
     /// the creepages ξ [-], η [-], φ \[1/m\] (docs/curving.md)
     pub creepage: Creepage,
-    /// a \[m\]: Hertz semi-axis along the track
+    /// a \[m\]: Hertz semi-axis along the track (`"hertz"` patches; 0 on profile patches)
     pub a: f64,
-    /// b \[m\]: Hertz semi-axis across
+    /// b \[m\]: Hertz semi-axis across (`"hertz"` patches; 0 on profile patches)
     pub b: f64,
+    /// the patch the creep forces were computed on: `"hertz"` or `"profiles"`
+    pub patch: &'static str,
+    /// contact area \[m²\]: π a b for a Hertz ellipse, the elements in
+    /// contact on a profile patch; 0 unloaded
+    pub area: f64,
+    /// largest contact pressure \[Pa\]: 3N/(2π a b) for a Hertz ellipse, the
+    /// largest element pressure on a profile patch; 0 unloaded
+    pub p_max: f64,
     /// Tγ \[N\]: wear number, the frictional power over V,
     /// `|Fx ξ| + |Fy η| + |Mz φ|` (ξ, η [-], φ \[1/m\]; the last term with
     /// `mz_used`, so it includes the spin work whenever a spin moment is

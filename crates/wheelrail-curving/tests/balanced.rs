@@ -31,6 +31,7 @@ fn balanced_equal_loads_and_linear_trends() {
         newton: NewtonOptions::default(),
         terms: Terms::default(),
         validity: Validity::default(),
+        patches: wheelrail_curving::PatchSource::Hertz,
     };
     let (radius, cant): (f64, f64) = (2000.0, 0.05);
     // u = (V²/R cos φ_SE − g sin φ_SE)/g: the lateral body force over W

@@ -65,6 +65,7 @@ fn speed_sweep_residuals_independent() {
         newton: NewtonOptions::default(),
         terms: Terms::default(),
         validity: Validity::default(),
+        patches: wheelrail_curving::PatchSource::Hertz,
     };
     let points: Vec<Operating> = (0..12)
         .map(|k| Operating {
@@ -95,6 +96,7 @@ fn radius_sweep_into_flanging_residuals_independent() {
         newton: NewtonOptions::default(),
         terms: Terms::default(),
         validity: Validity::default(),
+        patches: wheelrail_curving::PatchSource::Hertz,
     };
     for direction in [CurveDirection::Right, CurveDirection::Left] {
         let points: Vec<Operating> = [3000.0, 1000.0, 600.0, 400.0, 300.0, 200.0, 150.0, 100.0]

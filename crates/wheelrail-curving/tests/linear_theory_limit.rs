@@ -51,6 +51,7 @@ fn linear_cone_balanced_pure_rolling_line() {
             gravitational_stiffness: false,
         },
         validity: Validity::default(),
+        patches: wheelrail_curving::PatchSource::Hertz,
     };
     let r0 = geometry.nominal_radius();
     // rolling-radius conicity from the geometry rows at 1…3 mm

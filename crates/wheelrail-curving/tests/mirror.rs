@@ -29,6 +29,7 @@ fn left_curve_mirrors_right_curve() {
         newton: NewtonOptions::default(),
         terms: Terms::default(),
         validity: Validity::default(),
+        patches: wheelrail_curving::PatchSource::Hertz,
     };
     let mut kinds = Vec::new();
     for radius in [1000.0, 300.0, 100.0] {

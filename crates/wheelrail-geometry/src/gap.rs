@@ -313,7 +313,16 @@ pub fn gap_surfaces_for_row(
             .filter(|c| !std::ptr::eq(*c, reference))
             .collect();
         others.sort_by(|a, b| a.gap.total_cmp(&b.gap));
-        surfaces.push(surface(&bodies, row, side, reference, &others, (t_lo, t_hi), k, options)?);
+        surfaces.push(surface(
+            &bodies,
+            row,
+            side,
+            reference,
+            &others,
+            (t_lo, t_hi),
+            k,
+            options,
+        )?);
     }
     // The region holding the primary (smallest-gap) contact first; the cut
     // ends renumbered from groups to positions in the sorted list.

@@ -107,6 +107,7 @@ pub fn problem<'a>(geometry: &'a CurvingGeometry, model: &'a dyn CreepModel) -> 
         newton: NewtonOptions::default(),
         terms: Terms::default(),
         validity: Validity::default(),
+        patches: wheelrail_curving::PatchSource::Hertz,
     }
 }
 

@@ -754,6 +754,7 @@ pub fn solve_all(
         newton: prepared.newton,
         terms: Terms::default(),
         validity: Validity::default(),
+        patches: wheelrail_curving::PatchSource::Hertz,
     };
     let ops = case.operating_points();
     let results = wheelrail_curving::sweep(&problem, &ops, tick);
