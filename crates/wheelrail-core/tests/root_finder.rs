@@ -72,7 +72,13 @@ fn not_converged_carries_the_last_iterate() {
 fn function_errors_pass_through() {
     let bracket = Bracket::new::<String>(0.0, -1.0, 1.0, 1.0).unwrap();
     let r = illinois(
-        |x| if x > 0.25 { Err(format!("failed at {x}")) } else { Ok(x - 0.3) },
+        |x| {
+            if x > 0.25 {
+                Err(format!("failed at {x}"))
+            } else {
+                Ok(x - 0.3)
+            }
+        },
         bracket,
         50,
         |_, f| f.abs() < 1e-12,

@@ -313,7 +313,15 @@ pub fn gap_surfaces_for_row(
             .filter(|c| !std::ptr::eq(*c, reference))
             .collect();
         others.sort_by(|a, b| a.gap.total_cmp(&b.gap));
-        surfaces.push(surface(&bodies, row, side, reference, &others, (t_lo, t_hi), k, options)?);
+        surfaces.push(surface(
+            &bodies,
+            row,
+            side,
+            reference,
+            &others,
+            (t_lo, t_hi, k),
+            options,
+        )?);
     }
     // The region holding the primary (smallest-gap) contact first; the cut
     // ends renumbered from groups to positions in the sorted list.
@@ -516,8 +524,7 @@ fn surface(
     side: Side,
     reference: &ContactPoint,
     others: &[&ContactPoint],
-    (t_lo, t_hi): (f64, f64),
-    group: usize,
+    (t_lo, t_hi, group): (f64, f64, usize),
     options: &GapOptions,
 ) -> Result<GapSurface, GeometryError> {
     let sigma = side.sign();

@@ -123,7 +123,9 @@ pub enum ProblemError {
         shift: f64,
     },
     /// The shift giving the force target was not found.
-    #[error("the shift giving the force {force} N was not found in {iterations} iterations (last force {last_force:e} N)")]
+    #[error(
+        "the shift giving the force {force} N was not found in {iterations} iterations (last force {last_force:e} N)"
+    )]
     ForceNotFound {
         /// the force target \[N\]
         force: f64,

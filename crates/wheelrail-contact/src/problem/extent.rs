@@ -45,7 +45,11 @@ impl NormalPatch {
     /// The same grid and gap re-solved for a new target, edge contact
     /// accepted (the grid was sized for a larger load or approach); `None`
     /// where an approach closes no element.
-    pub fn resolve(&self, target: NormalTarget, options: &NormalOptions) -> Result<Option<NormalSolution>, ProblemError> {
+    pub fn resolve(
+        &self,
+        target: NormalTarget,
+        options: &NormalOptions,
+    ) -> Result<Option<NormalSolution>, ProblemError> {
         let options = NormalOptions {
             allow_edge_contact: true,
             ..*options

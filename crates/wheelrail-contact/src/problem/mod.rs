@@ -110,9 +110,7 @@ impl Default for ProblemOptions {
         ProblemOptions {
             nx: DEFAULT_GRID,
             ny: DEFAULT_GRID,
-            extent: Extent::Auto {
-                margin: DEFAULT_MARGIN,
-            },
+            extent: Extent::Auto { margin: DEFAULT_MARGIN },
             normal: NormalOptions::default(),
             tangential: TangentialOptions::default(),
             allow_joined_regions: false,

@@ -80,8 +80,8 @@ pub fn share_load(
             .map(|r| solve_patch(&r.shape, NormalTarget::Approach(dz * r.vertical), materials, options))
             .collect(),
         (VerticalLoad::Load(q), true) => {
-            let mut dz_hi = 2.0 * regions[0].shape.approach_estimate(q / regions[0].vertical, materials)
-                / regions[0].vertical;
+            let mut dz_hi =
+                2.0 * regions[0].shape.approach_estimate(q / regions[0].vertical, materials) / regions[0].vertical;
             let mut grids: Vec<Option<NormalPatch>> = Vec::new();
             for _ in 0..BRACKET_DOUBLINGS {
                 // grids that hold the contact of every dz ≤ dz_hi
@@ -132,9 +132,12 @@ pub fn share_load(
             let g = |f: f64| f.cbrt().powi(2) - q.cbrt().powi(2);
             let f_hi = total(dz_hi)?;
             let root = Bracket::new(0.0, g(0.0), dz_hi, g(f_hi)).and_then(|bracket| {
-                illinois(|dz| total(dz).map(g), bracket, LOAD_ITERATIONS, |_, _| {
-                    (carried.get() - q).abs() <= LOAD_TOLERANCE * q
-                })
+                illinois(
+                    |dz| total(dz).map(g),
+                    bracket,
+                    LOAD_ITERATIONS,
+                    |_, _| (carried.get() - q).abs() <= LOAD_TOLERANCE * q,
+                )
             });
             match root {
                 Ok(_) => Ok(grids),

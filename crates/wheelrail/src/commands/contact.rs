@@ -15,23 +15,22 @@
 //! For the `profiles` gap, contact that reaches the cut between two contact
 //! regions (their planes meet at the wheel arc-length midpoint between the
 //! contact groups) is refused unless `[contact.profiles]
-//! allow_joined_regions = true` ([`region_cuts`], `patch::solve`); shifts
+//! allow_joined_regions = true` (`wheelrail_contact::problem::regions`); shifts
 //! outside `[geometry] shift_min … shift_max` are refused and shifts beyond
 //! the flange-contact shift warned about; p_max/G above
 //! [`PLAUSIBLE_PRESSURE_RATIO`] is warned about; files of this command's
 //! output names left in the output folder are deleted before writing.
 //!
-//! Potential contact area ("auto" extent): the Hertz ellipse's box enlarged
-//! by `margin` for the `hertz` gap; for the other gaps the box of the
-//! interpenetration region {h < δ} at a generous trial approach (which
-//! holds the contact area, since e = h − δ + u_n = 0 there and u_n ≥ 0),
-//! solved once, then refitted to the contact area found, enlarged by
-//! `margin`, and solved again.
+//! The contact problem itself (the gap of each patch, the potential contact
+//! area, the load sharing, the region cuts, the force target, the flange
+//! onset) is the library's `wheelrail_contact::problem`; this command
+//! validates the case into its options, calls it, names the case-file key
+//! of each library error and prints the warnings.
 //!
 //! | module | holds |
 //! |---|---|
 //! | this file | the case file: raw `[contact]` → validated [`ContactCase`]; `run` |
-//! | `patch` | the gap of each patch (`Shape`), the potential contact area, the normal and tangential solves |
+//! | `patch` | the patches of a case (labels, where they sit), the library calls, its errors named by key |
 //! | `output` | totals for `--json` ([`PatchTotals`]), `grid.csv`, the SVG heat maps |
 
 mod output;
@@ -50,6 +49,7 @@ use std::path::Path;
 use wheelrail_contact::creep::{Creepage, MAX_CREEPAGE, MAX_SPIN_CREEPAGE};
 use wheelrail_contact::exact::tangential::{RigidShift, TangentialOptions};
 use wheelrail_contact::exact::{HalfSpace, NormalOptions};
+use wheelrail_contact::problem::{flange_onset_before, ProblemOptions, TangentialProblem};
 use wheelrail_contact::{HertzGeometry, HertzSolution};
 use wheelrail_core::{Dimension, MaterialPair, RawQuantity};
 use wheelrail_geometry::{gap_surfaces_for_row, ContactSolver, GapOptions, GapSurface, Side};
@@ -146,10 +146,7 @@ pub struct RawContactSolver {
     pub max_iterations: Option<usize>,
 }
 
-/// Default elements along x and y.
-pub const DEFAULT_GRID: usize = 64;
-/// Default enlargement of the estimated patch's box (fraction of its half-size).
-pub const DEFAULT_MARGIN: f64 = 0.15;
+pub use wheelrail_contact::problem::{Extent, ShiftTarget, DEFAULT_GRID, DEFAULT_MARGIN};
 /// The largest grid a case may ask for (nx · ny elements): 512 × 512.
 pub const MAX_ELEMENTS: usize = 512 * 512;
 /// Grids from this many elements (summed over the patches) show a progress spinner.
@@ -174,65 +171,9 @@ pub enum GapKind {
         surfaces: Vec<GapSurface>,
         shift: f64,
         side: Side,
-        /// for each surface, the neighbour surface beyond its first and its
-        /// last sample where that end is the inter-region cut ([`region_cuts`])
-        cuts: Vec<[Option<usize>; 2]>,
         /// `[contact.profiles] allow_joined_regions`
         allow_joined: bool,
     },
-}
-
-/// The inter-region cuts of the gap surfaces of one wheel: for each surface,
-/// `[first end, last end]`, the index of the surface beyond that end where
-/// the end is the cut between two contact regions (the geometry crate cuts
-/// the wheel at the arc-length midpoint between contact groups,
-/// `wheelrail_geometry::gap_surfaces_for_row`), `None` where the surface ends
-/// for another reason (`max_gap`, `half_width`, a fold or the profile's end).
-///
-/// [`GapSurface`] does not say why it ends; the two surfaces meeting at a cut
-/// end at the same wheel point, so an end is a cut where another surface has
-/// an end whose wheel profile coordinate `y_wheel` and local surface angle
-/// `delta` agree with it to within the wheel-arc spread of two samples
-/// (2 ds / cos 75°, and 2 ds / 0.26 rad in angle over a 1 mm-radius corner
-/// at most; the ends of distinct regions lie millimetres apart).
-pub fn region_cuts(surfaces: &[GapSurface]) -> Vec<[Option<usize>; 2]> {
-    let ends = |s: &GapSurface| {
-        let n = s.s.len();
-        [(s.y_wheel[0], s.delta[0]), (s.y_wheel[n - 1], s.delta[n - 1])]
-    };
-    let spacing = |s: &GapSurface| {
-        let n = s.s.len();
-        if n > 1 {
-            (s.s[n - 1] - s.s[0]) / (n - 1) as f64
-        } else {
-            0.0
-        }
-    };
-    surfaces
-        .iter()
-        .enumerate()
-        .map(|(a, sa)| {
-            let mut out = [None, None];
-            for (end, (ya, da)) in ends(sa).into_iter().enumerate() {
-                for (b, sb) in surfaces.iter().enumerate() {
-                    if a == b {
-                        continue;
-                    }
-                    let ds = spacing(sa).max(spacing(sb));
-                    let tol_y = 2.0 * ds / 75f64.to_radians().cos();
-                    let tol_angle = (2.0 * ds / 1e-3).max(0.05);
-                    if ends(sb)
-                        .iter()
-                        .any(|(yb, db)| (ya - yb).abs() <= tol_y && (da - db).abs() <= tol_angle)
-                    {
-                        out[end] = Some(b);
-                        break;
-                    }
-                }
-            }
-            out
-        })
-        .collect()
 }
 
 /// What fixes the normal problem.
@@ -244,17 +185,6 @@ pub enum LoadSpec {
     Approach(f64),
 }
 
-/// What the transient shift is driven by.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum ShiftTarget {
-    /// a rigid shift and rotation of the wheel relative to the rail
-    Rigid(RigidShift),
-    /// the tangential force on the wheel along x \[N\] (shift along x only)
-    ForceX(f64),
-    /// the tangential force on the wheel along y \[N\] (shift along y only)
-    ForceY(f64),
-}
-
 /// The problem solved after the normal one.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Problem {
@@ -264,6 +194,15 @@ pub enum Problem {
 }
 
 impl Problem {
+    /// The library's tangential problem, `None` for the normal one.
+    pub fn tangential(&self) -> Option<TangentialProblem> {
+        match *self {
+            Problem::Normal => None,
+            Problem::Rolling { friction, creepage } => Some(TangentialProblem::Rolling { friction, creepage }),
+            Problem::Shift { friction, target } => Some(TangentialProblem::Shift { friction, target }),
+        }
+    }
+
     fn name(&self) -> &'static str {
         match self {
             Problem::Normal => "normal",
@@ -271,15 +210,6 @@ impl Problem {
             Problem::Shift { .. } => "shift",
         }
     }
-}
-
-/// The potential contact area.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Extent {
-    /// estimated from the gap and enlarged by this fraction of the half-size
-    Auto { margin: f64 },
-    /// given: x_min, x_max, y_min, y_max \[m\]
-    Given([f64; 4]),
 }
 
 /// A validated `[contact]` case in SI.
@@ -297,6 +227,20 @@ pub struct ContactCase {
     pub tangential_options: TangentialOptions,
 }
 
+impl ContactCase {
+    /// The library's options of this case.
+    pub fn options(&self) -> ProblemOptions {
+        ProblemOptions {
+            nx: self.nx,
+            ny: self.ny,
+            extent: self.extent,
+            normal: self.normal_options,
+            tangential: self.tangential_options,
+            allow_joined_regions: matches!(self.gap, GapKind::Profiles { allow_joined: true, .. }),
+        }
+    }
+}
+
 fn choice<T: Copy>(case: &CaseFile, key: &str, value: &str, options: &[(&str, T)]) -> Result<T> {
     let v = value.trim().to_ascii_lowercase();
     match options.iter().find(|o| o.0 == v) {
@@ -311,28 +255,6 @@ fn choice<T: Copy>(case: &CaseFile, key: &str, value: &str, options: &[(&str, T)
                 .join(", ")
         ),
     }
-}
-
-/// The first shift, on the grid `j · step` from 0 toward `shift` \[m\] (and
-/// `shift` itself), at which the primary contact of `side` is a flange
-/// contact (`ContactPoint::flange`): the flange-contact shift x_f to within
-/// one step, if the wheelset's shift toward that wheel reaches it. Only
-/// shifts toward the wheel's own rail are scanned (σ·shift > 0).
-fn flange_onset_before(solver: &ContactSolver, shift: f64, side: Side, step: f64) -> Result<Option<f64>> {
-    if side.sign() * shift <= 0.0 {
-        return Ok(None);
-    }
-    let n = (shift.abs() / step).floor() as usize;
-    let shifts = (1..=n)
-        .map(|j| shift.signum() * j as f64 * step)
-        .chain(std::iter::once(shift));
-    for y in shifts {
-        let row = solver.solve(y)?;
-        if !row.contacts(side).is_empty() && row.primary(side).flange {
-            return Ok(Some(y));
-        }
-    }
-    Ok(None)
 }
 
 /// Reads and validates `[contact]` with the sections its gap needs.
@@ -533,7 +455,9 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
             let row = solver
                 .solve(shift)
                 .with_context(|| case.at("contact.profiles", "shift"))?;
-            if let Some(onset) = flange_onset_before(&solver, shift, side, g.table.y_step)? {
+            if let Some(onset) = flange_onset_before(&solver, shift, side, g.table.y_step)
+                .with_context(|| case.at("contact.profiles", "shift"))?
+            {
                 eprintln!(
                     "warning: {}: {:.3} mm is beyond the flange-contact shift x_f ≈ {:.3} mm of the {} wheel (its primary contact is on the flange from there on; the wheel climbs its rail, and beyond the flange tip it derails)",
                     case.at("contact.profiles", "shift"),
@@ -544,13 +468,11 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
             }
             let surfaces = gap_surfaces_for_row(&solver, &row, side, &options)
                 .with_context(|| case.at("contact.profiles", "shift / side"))?;
-            let cuts = region_cuts(&surfaces);
             (
                 GapKind::Profiles {
                     surfaces,
                     shift,
                     side,
-                    cuts,
                     allow_joined: p.allow_joined_regions.unwrap_or(false),
                 },
                 load_from_contact()?,

@@ -1,8 +1,8 @@
 //! The outputs of a contact case: the totals of each patch (`--json`),
 //! `grid.csv` and the SVG heat maps of pressure and traction.
 
-use super::patch::{NormalPatch, PatchResult, Shape, SurfaceInfo};
-use super::{ContactCase, Problem};
+use super::patch::{NormalPatch, PatchResult, SurfaceInfo};
+use super::{ContactCase, GapKind, Problem};
 use crate::output::{format_number, Outputs};
 use anyhow::{anyhow, Result};
 use serde::Serialize;
@@ -456,8 +456,8 @@ pub fn outputs(case: &ContactCase, results: &[PatchResult]) -> Result<Outputs> {
         } else {
             name.to_string()
         };
-        let ellipse = match &r.spec.shape {
-            Shape::Hertz { a, b, .. } => Some((*a, *b)),
+        let ellipse = match &case.gap {
+            GapKind::Hertz { solution, .. } => Some((solution.a, solution.b)),
             _ => None,
         };
         files.add(
