@@ -319,8 +319,7 @@ pub fn gap_surfaces_for_row(
             side,
             reference,
             &others,
-            (t_lo, t_hi),
-            k,
+            (t_lo, t_hi, k),
             options,
         )?);
     }
@@ -525,8 +524,7 @@ fn surface(
     side: Side,
     reference: &ContactPoint,
     others: &[&ContactPoint],
-    (t_lo, t_hi): (f64, f64),
-    group: usize,
+    (t_lo, t_hi, group): (f64, f64, usize),
     options: &GapOptions,
 ) -> Result<GapSurface, GeometryError> {
     let sigma = side.sign();
