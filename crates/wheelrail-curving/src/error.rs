@@ -115,6 +115,21 @@ pub enum CurvingError {
         /// the shift \[m\]
         shift: f64,
     },
+    /// No shift was found near a jump at which both contact points of the
+    /// jumping wheel touch (their gaps agree to
+    /// [`crate::geometry::TWO_POINT_GAP`]): the best bracket and gap.
+    #[error(
+        "no two-point contact of the {side} wheel near shift {shift} m: \
+         the gaps of its two points differ by {gap:e} m at best"
+    )]
+    TwoPointNotFound {
+        /// the jumping wheel
+        side: Side,
+        /// the best shift found \[m\]
+        shift: f64,
+        /// the gap difference of the two points there \[m\]
+        gap: f64,
+    },
     /// The table has no contact rows to build the curving geometry from.
     #[error("the contact table has fewer than 2 rows")]
     EmptyTable,

@@ -42,8 +42,50 @@ use wheelrail_geometry::{ContactPoint, ContactRow, ContactSolver, ContactTable, 
 /// The normal load at which the reference Hertz ellipses are solved \[N\].
 pub const REFERENCE_LOAD: f64 = 1e4;
 
-/// Distance inside a jump at which the end samples of a branch are solved \[m\].
+/// Distance from a jump at which the regime logic starts an iterate on a
+/// branch next to it \[m\] (at most half the branch).
 pub const JUMP_OFFSET: f64 = 1e-6;
+
+/// The two points of a two-point contact have equal gaps to this at the
+/// jump shift \[m\] (1 pm: the search's own lift tolerance is 1e-11 m; any
+/// elastic approach is 1e-5 m or more, so the normal-load split does not
+/// see it).
+pub const TWO_POINT_GAP: f64 = 1e-12;
+
+/// Most regula-falsi steps of the two-point shift.
+const TWO_POINT_ITERATIONS: usize = 100;
+
+/// Width of the bracket to which a jump is bisected before its two-point
+/// shift is solved \[m\] (1 nm: S1002/UIC60's flange-root jump is 0.5 µm
+/// before its flange jump).
+const LOCATE_WIDTH: f64 = 1e-9;
+
+/// Motion of the primary contact (on the wheel or on the rail) across a
+/// bracket that makes it hold a jump \[m\] (the table's default
+/// `jump_min`). A continuous branch moves by at most 0.3 mm per µm of
+/// shift even on S1002's steep flange root, i.e. 0.3 µm across a
+/// [`LOCATE_WIDTH`] bracket.
+const JUMP_MIN: f64 = 20e-6;
+
+/// A point is followed along the wheel from one row to a nearby one if it
+/// moved by at most this \[m\].
+const TRACK_RADIUS: f64 = 10e-6;
+
+/// Table rows this close to a jump shift are left out of the branches (the
+/// jump sample is there) \[m\].
+const SAMPLE_CLEARANCE: f64 = 1e-9;
+
+/// The interpolant matches a fresh contact search at every segment midpoint
+/// to this in roll and δ \[rad\] (0.0125°, a quarter of the 0.05° the
+/// geometry promises).
+pub const REFINE_ANGLE: f64 = 0.0125 * std::f64::consts::PI / 180.0;
+
+/// ... and to this in dz, r and the contact positions (y_track, z_track,
+/// y_wheel) \[m\] (a quarter of the 1 µm promised).
+pub const REFINE_LENGTH: f64 = 0.25e-6;
+
+/// Segments are not split below this width \[m\].
+pub const MIN_SEGMENT: f64 = 1e-9;
 
 /// Number of interpolated values per sample: roll, dz and 10 per wheel.
 const NV: usize = 2 + 2 * NP;
@@ -194,6 +236,7 @@ pub struct CurvingGeometry {
     materials: MaterialPair,
     x_f_left: Option<f64>,
     x_f_right: Option<f64>,
+    refinement: Refinement,
 }
 
 fn point_values(p: &ContactPoint, materials: &MaterialPair) -> [f64; NP] {
@@ -335,97 +378,380 @@ fn moved(a: &ContactRow, b: &ContactRow, side: Side) -> f64 {
     (p.y_wheel - q.y_wheel).abs().max((p.y_rail - q.y_rail).abs())
 }
 
+/// A jump located exactly: the two-point state of the jumping wheel.
+#[derive(Clone, Debug)]
+struct Cut {
+    /// the jumping wheel
+    side: Side,
+    /// the contact state at the two-point shift `row.y`
+    row: ContactRow,
+    /// the jumping wheel's point of the branch below (primary just below `row.y`)
+    lower: ContactPoint,
+    /// the jumping wheel's point of the branch above
+    upper: ContactPoint,
+}
+
+/// The contact of `row`'s wheel `side` nearest `target` along the wheel, if
+/// within [`TRACK_RADIUS`] of it.
+fn track<'r>(row: &'r ContactRow, side: Side, target: &ContactPoint) -> Option<(usize, &'r ContactPoint)> {
+    row.contacts(side)
+        .iter()
+        .enumerate()
+        .min_by(|a, b| {
+            let d = |p: &ContactPoint| (p.y_wheel - target.y_wheel).abs();
+            d(a.1).total_cmp(&d(b.1))
+        })
+        .filter(|(_, p)| (p.y_wheel - target.y_wheel).abs() <= TRACK_RADIUS)
+}
+
+/// The brackets of width at most [`LOCATE_WIDTH`] in `[lo.y, hi.y]` across
+/// which the primary contact of `side` jumps (moves by more than
+/// [`JUMP_MIN`]), by recursive bisection: a half is searched further when
+/// its ends' primaries are more than `JUMP_MIN` apart, so that several
+/// jumps in one bracket (S1002's flange-root jump 0.5 µm before its flange
+/// jump) are all found. Each solve starts from the roll of the bracket's
+/// end nearer the centre (the branch marched from the centre).
+fn locate(
+    solver: &ContactSolver,
+    lo: ContactRow,
+    hi: ContactRow,
+    side: Side,
+    out: &mut Vec<(ContactRow, ContactRow)>,
+) -> Result<(), CurvingError> {
+    if moved(&lo, &hi, side) <= JUMP_MIN {
+        return Ok(());
+    }
+    if hi.y - lo.y <= LOCATE_WIDTH {
+        out.push((lo, hi));
+        return Ok(());
+    }
+    let guess = if lo.y.abs() <= hi.y.abs() { lo.roll } else { hi.roll };
+    let mid = solver.solve_from(0.5 * (lo.y + hi.y), guess)?;
+    locate(solver, lo, mid.clone(), side, out)?;
+    locate(solver, mid, hi, side, out)
+}
+
+/// The two-point state in a bracket `[lo.y, hi.y]` across which the primary
+/// contact of `side` jumps from point A (primary at `lo`) to point B
+/// (primary at `hi`): the shift `y*` at which both touch,
+///
+/// ```text
+///   h(y) = g_B(y) − g_A(y) = 0,        h(lo) = g_B > 0,  h(hi) = −g_A < 0
+/// ```
+///
+/// with `g_A`, `g_B` the vertical gaps of the two local gap minima (the
+/// contact search lists both while they are within its two-point
+/// tolerance), each followed from the bracket's end by its position on the
+/// wheel. `h` is continuous in `y` (both minima move smoothly; only which
+/// one is the smaller jumps), so regula falsi (Illinois) finds `y*` to
+/// `|h| ≤ TWO_POINT_GAP`. At `y*` the rigid wheelset touches its rail at
+/// both points with the same roll and height.
+fn two_point(solver: &ContactSolver, lo: &ContactRow, hi: &ContactRow, side: Side) -> Result<Cut, CurvingError> {
+    let (a0, b0) = (lo.primary(side).clone(), hi.primary(side).clone());
+    // h and the two points at a row
+    let eval = |row: &ContactRow| -> Option<(f64, ContactPoint, ContactPoint)> {
+        let (ia, a) = track(row, side, &a0)?;
+        let (ib, b) = track(row, side, &b0)?;
+        (ia != ib).then(|| (b.gap - a.gap, a.clone(), b.clone()))
+    };
+    let fail = |shift: f64, gap: f64| CurvingError::TwoPointNotFound { side, shift, gap };
+    let (mut ya, mut yb) = (lo.y, hi.y);
+    let (mut ha, _, _) = eval(lo).ok_or_else(|| fail(lo.y, f64::INFINITY))?;
+    let (mut hb, _, _) = eval(hi).ok_or_else(|| fail(hi.y, f64::INFINITY))?;
+    let roll_at = |y: f64| lo.roll + (hi.roll - lo.roll) * (y - lo.y) / (hi.y - lo.y);
+    let mut best: Option<(f64, Cut)> = None;
+    let mut kept = 0i8;
+    for _ in 0..TWO_POINT_ITERATIONS {
+        let mut y = (ya * hb - yb * ha) / (hb - ha);
+        if !(y > ya && y < yb) {
+            y = 0.5 * (ya + yb);
+        }
+        let row = solver.solve_from(y, roll_at(y))?;
+        let Some((h, a, b)) = eval(&row) else {
+            return Err(fail(y, f64::INFINITY));
+        };
+        if best.as_ref().is_none_or(|(g, _)| h.abs() < *g) {
+            let cut = Cut {
+                side,
+                row: row.clone(),
+                lower: a,
+                upper: b,
+            };
+            best = Some((h.abs(), cut));
+        }
+        if h.abs() <= TWO_POINT_GAP || yb - ya <= f64::EPSILON * yb.abs().max(1e-3) {
+            break;
+        }
+        if h > 0.0 {
+            ya = y;
+            ha = h;
+            if kept == 1 {
+                hb *= 0.5;
+            }
+            kept = 1;
+        } else {
+            yb = y;
+            hb = h;
+            if kept == -1 {
+                ha *= 0.5;
+            }
+            kept = -1;
+        }
+    }
+    match best {
+        Some((g, cut)) if g <= TWO_POINT_GAP => Ok(cut),
+        Some((g, cut)) => Err(fail(cut.row.y, g)),
+        None => Err(fail(lo.y, f64::INFINITY)),
+    }
+}
+
+/// Every jump located exactly ([`locate`], [`two_point`]): each pair of
+/// neighbouring table rows that holds one of the table's jumps (found by
+/// its `jump_screen`) is searched for all the jumps in it, on that wheel.
+fn cuts(solver: &ContactSolver, table: &ContactTable) -> Result<Vec<Cut>, CurvingError> {
+    let rows = &table.rows;
+    let mut brackets: Vec<(usize, Side)> = Vec::new();
+    for j in &table.jumps {
+        let Some(k) = rows.windows(2).position(|w| w[0].y < j.shift && j.shift < w[1].y) else {
+            continue;
+        };
+        if !brackets.contains(&(k, j.side)) {
+            brackets.push((k, j.side));
+        }
+    }
+    let mut out: Vec<Cut> = Vec::new();
+    for (k, side) in brackets {
+        let mut tiny = Vec::new();
+        locate(solver, rows[k].clone(), rows[k + 1].clone(), side, &mut tiny)?;
+        for (lo, hi) in &tiny {
+            out.push(two_point(solver, lo, hi, side)?);
+        }
+    }
+    out.sort_by(|a, b| a.row.y.total_cmp(&b.row.y));
+    out.dedup_by(|a, b| a.side == b.side && (a.row.y - b.row.y).abs() <= LOCATE_WIDTH);
+    Ok(out)
+}
+
+/// The values of `row` with `point` as the contact of wheel `side`.
+fn values_with(row: &ContactRow, side: Side, point: &ContactPoint, materials: &MaterialPair) -> [f64; NV] {
+    let mut v = row_values(row, materials);
+    let at = match side {
+        Side::Left => 2,
+        Side::Right => 2 + NP,
+    };
+    v[at..at + NP].copy_from_slice(&point_values(point, materials));
+    v
+}
+
+/// The largest deviation of `a` from `b` in the angles (roll, both δ)
+/// \[rad\] and in the lengths (dz, and per wheel r, y_track, z_track,
+/// y_wheel) \[m\].
+fn deviation(a: &[f64; NV], b: &[f64; NV]) -> (f64, f64) {
+    let mut angle = (a[0] - b[0]).abs();
+    let mut length = (a[1] - b[1]).abs();
+    for w in [2, 2 + NP] {
+        angle = angle.max((a[w] - b[w]).abs());
+        for j in 1..=4 {
+            length = length.max((a[w + j] - b[w + j]).abs());
+        }
+    }
+    (angle, length)
+}
+
+/// What the adaptive refinement did and measured (module docs).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Refinement {
+    /// samples added to the table's rows and the jump samples
+    pub added: usize,
+    /// segment midpoints checked against a fresh search, over all passes
+    pub checked: usize,
+    /// the largest deviation at a midpoint of the final interpolant in
+    /// roll and δ \[rad\]
+    pub max_angle: f64,
+    /// and in dz, r and the contact positions \[m\]
+    pub max_length: f64,
+    /// segments left narrower than [`MIN_SEGMENT`] still above the tolerances
+    pub unresolved: usize,
+}
+
+/// Refines the samples of one branch (module docs, "Adaptive refinement"):
+/// every segment's midpoint is solved by the contact search (roll guess from
+/// the interpolant) and compared with the Hermite interpolant; a segment
+/// that misses [`REFINE_ANGLE`] or [`REFINE_LENGTH`] gets the midpoint as a
+/// new sample, and the segments whose end slopes that changes are checked
+/// again, until every segment passes or is narrower than [`MIN_SEGMENT`].
+fn refine(
+    solver: &ContactSolver,
+    materials: &MaterialPair,
+    ys: &mut Vec<f64>,
+    values: &mut Vec<[f64; NV]>,
+    stats: &mut Refinement,
+) -> Result<(), CurvingError> {
+    if ys.len() < 2 {
+        return Ok(());
+    }
+    let mut done = vec![false; ys.len() - 1];
+    // the deviation found at each segment's midpoint when it passed
+    let mut measured = vec![(0.0f64, 0.0f64, false); ys.len() - 1];
+    loop {
+        let branch = Branch::new(ys[0], ys[ys.len() - 1], ys.clone(), values.clone());
+        let mut inserts: Vec<(usize, f64, [f64; NV])> = Vec::new();
+        for i in 0..ys.len() - 1 {
+            if done[i] {
+                continue;
+            }
+            let ym = 0.5 * (ys[i] + ys[i + 1]);
+            let guess = branch.eval(ym);
+            let row = solver.solve_from(ym, guess[0])?;
+            let fresh = row_values(&row, materials);
+            stats.checked += 1;
+            let (da, dl) = deviation(&guess, &fresh);
+            let fails = da > REFINE_ANGLE || dl > REFINE_LENGTH;
+            if fails && ys[i + 1] - ys[i] > MIN_SEGMENT {
+                inserts.push((i, ym, fresh));
+            } else {
+                done[i] = true;
+                measured[i] = (da, dl, fails);
+            }
+        }
+        if inserts.is_empty() {
+            break;
+        }
+        stats.added += inserts.len();
+        let mut ny = Vec::with_capacity(ys.len() + inserts.len());
+        let mut nv = Vec::with_capacity(ys.len() + inserts.len());
+        let mut nd = Vec::with_capacity(ys.len() + inserts.len());
+        let mut nm = Vec::with_capacity(ys.len() + inserts.len());
+        let mut new_samples = Vec::with_capacity(inserts.len());
+        let mut next = inserts.iter().peekable();
+        for i in 0..ys.len() {
+            ny.push(ys[i]);
+            nv.push(values[i]);
+            if i + 1 < ys.len() {
+                nd.push(done[i]);
+                nm.push(measured[i]);
+            }
+            if let Some(&&(k, y, v)) = next.peek() {
+                if k == i {
+                    next.next();
+                    new_samples.push(ny.len());
+                    ny.push(y);
+                    nv.push(v);
+                    // the two halves of segment i
+                    nd.push(false);
+                    nm.push((0.0, 0.0, false));
+                }
+            }
+        }
+        // a new sample m changes the slopes at m − 1, m, m + 1 (and at the
+        // end samples, whose stencils are shifted inward): the segments
+        // m − 2 … m + 1 are checked again
+        for &m in &new_samples {
+            for seg in m.saturating_sub(2)..(m + 2).min(nd.len()) {
+                nd[seg] = false;
+            }
+        }
+        *ys = ny;
+        *values = nv;
+        done = nd;
+        measured = nm;
+    }
+    for (da, dl, fails) in measured {
+        stats.max_angle = stats.max_angle.max(da);
+        stats.max_length = stats.max_length.max(dl);
+        stats.unresolved += usize::from(fails);
+    }
+    Ok(())
+}
+
 impl CurvingGeometry {
     /// Builds the branches from a contact table (module docs). `solver` is
-    /// the one the table was computed with: it solves the end samples of
-    /// each branch 1 µm inside each jump.
+    /// the one the table was computed with: it locates the jumps exactly
+    /// (the two-point shifts) and refines the samples adaptively.
     pub fn new(solver: &ContactSolver, table: &ContactTable, materials: &MaterialPair) -> Result<Self, CurvingError> {
         let rows = &table.rows;
         if rows.len() < 2 {
             return Err(CurvingError::EmptyTable);
         }
-        // jump shifts, merged when closer than 4 offsets
-        let mut cuts: Vec<(f64, Side)> = Vec::new();
-        for j in &table.jumps {
-            if j.shift <= rows[0].y || j.shift >= rows[rows.len() - 1].y {
-                continue;
-            }
-            if cuts.last().is_some_and(|c| (j.shift - c.0).abs() < 4.0 * JUMP_OFFSET) {
-                continue;
-            }
-            cuts.push((j.shift, j.side));
-        }
+        let (first, last) = (rows[0].y, rows[rows.len() - 1].y);
+        let cuts: Vec<Cut> = cuts(solver, table)?
+            .into_iter()
+            .filter(|c| c.row.y > first && c.row.y < last)
+            .collect();
         let mut branches = Vec::with_capacity(cuts.len() + 1);
-        // the branch-end rows (below, above) at each cut
-        let mut ends: Vec<(ContactRow, ContactRow)> = Vec::with_capacity(cuts.len());
-        let mut lo = rows[0].y;
-        let mut start: Option<ContactRow> = None;
+        let mut refinement = Refinement::default();
         for k in 0..=cuts.len() {
-            let last = k == cuts.len();
-            let hi = if last { rows[rows.len() - 1].y } else { cuts[k].0 };
-            let mut samples: Vec<ContactRow> = start.take().into_iter().collect();
-            samples.extend(
-                rows.iter()
-                    .filter(|r| {
-                        let above_lo = if k == 0 { r.y >= lo } else { r.y > lo + JUMP_OFFSET };
-                        let below_hi = if last { r.y <= hi } else { r.y < hi - JUMP_OFFSET };
-                        above_lo && below_hi
-                    })
-                    .cloned(),
-            );
-            if !last {
-                // end sample of this branch and start sample of the next,
-                // 1 µm on either side of the cut, each from its own branch
-                let side = cuts[k].1;
-                let inner_below = samples.last().cloned();
-                let inner_above = rows.iter().find(|r| r.y > hi + JUMP_OFFSET).cloned();
-                let below = end_sample(solver, hi - JUMP_OFFSET, inner_below.as_ref(), side)?;
-                let above = end_sample(solver, hi + JUMP_OFFSET, inner_above.as_ref(), side)?;
-                samples.push(below.clone());
-                start = Some(above.clone());
-                ends.push((below, above));
+            let lo = if k == 0 { first } else { cuts[k - 1].row.y };
+            let hi = if k == cuts.len() { last } else { cuts[k].row.y };
+            let mut ys = Vec::new();
+            let mut values = Vec::new();
+            if k > 0 {
+                // the jump's two-point state with the point of the branch above
+                let c = &cuts[k - 1];
+                ys.push(lo);
+                values.push(values_with(&c.row, c.side, &c.upper, materials));
             }
-            let ys: Vec<f64> = samples.iter().map(|r| r.y).collect();
-            let values: Vec<[f64; NV]> = samples.iter().map(|r| row_values(r, materials)).collect();
-            branches.push(Branch::new(lo, hi, ys, values));
-            lo = hi;
-        }
-        let jumps = cuts
-            .iter()
-            .zip(&ends)
-            .map(|(&(shift, side), (below, above))| {
-                let vb = row_values(below, materials);
-                let va = row_values(above, materials);
-                let gb = wheelset_from_values(shift, &vb);
-                let ga = wheelset_from_values(shift, &va);
-                let lower = *gb.point(side);
-                let upper = *ga.point(side);
-                let other_b = gb.point(side.other());
-                let other_a = ga.point(side.other());
-                let mut ov = [0.0; NP];
-                for (j, o) in ov.iter_mut().enumerate() {
-                    *o = 0.5 * (other_b.to_values()[j] + other_a.to_values()[j]);
+            for r in rows {
+                let inside_lo = if k == 0 { r.y >= lo } else { r.y > lo + SAMPLE_CLEARANCE };
+                let inside_hi = if k == cuts.len() {
+                    r.y <= hi
+                } else {
+                    r.y < hi - SAMPLE_CLEARANCE
+                };
+                if inside_lo && inside_hi {
+                    ys.push(r.y);
+                    values.push(row_values(r, materials));
                 }
+            }
+            if k < cuts.len() {
+                let c = &cuts[k];
+                ys.push(hi);
+                values.push(values_with(&c.row, c.side, &c.lower, materials));
+            }
+            refine(solver, materials, &mut ys, &mut values, &mut refinement)?;
+            branches.push(Branch::new(lo, hi, ys, values));
+        }
+        let jumps: Vec<TwoPoint> = cuts
+            .iter()
+            .map(|c| {
+                let lower = PointGeometry::from_values(&point_values(&c.lower, materials));
+                let upper = PointGeometry::from_values(&point_values(&c.upper, materials));
                 TwoPoint {
-                    shift,
-                    side,
+                    shift: c.row.y,
+                    side: c.side,
                     flange: lower.is_flange() != upper.is_flange(),
-                    roll: 0.5 * (gb.roll + ga.roll),
-                    dz: 0.5 * (gb.dz + ga.dz),
+                    roll: c.row.roll,
+                    dz: c.row.dz,
                     lower,
                     upper,
-                    other: PointGeometry::from_values(&ov),
+                    other: PointGeometry::from_values(&point_values(c.row.primary(c.side.other()), materials)),
                 }
             })
             .collect();
+        // x_f: the flange jump nearest the centre toward each side, where
+        // there is one; otherwise the table's (a continuous onset)
+        let flange_jump = |side: Side| {
+            jumps
+                .iter()
+                .filter(|j| j.flange && j.side == side && side.sign() * j.shift > 0.0)
+                .map(|j| j.shift.abs())
+                .min_by(f64::total_cmp)
+        };
         Ok(CurvingGeometry {
             branches,
+            x_f_left: flange_jump(Side::Left).or(table.x_f_left),
+            x_f_right: flange_jump(Side::Right).or(table.x_f_right),
             jumps,
             nominal_radius: solver.nominal_radius(),
             materials: *materials,
-            x_f_left: table.x_f_left,
-            x_f_right: table.x_f_right,
+            refinement,
         })
+    }
+
+    /// What the adaptive refinement added and the largest deviation from
+    /// the contact search it measured at the segment midpoints.
+    pub fn refinement(&self) -> &Refinement {
+        &self.refinement
     }
 
     /// r0 \[m\]: nominal rolling radius.
@@ -514,37 +840,4 @@ impl CurvingGeometry {
         }
         Ok(g)
     }
-}
-
-/// The contact state at `y`, solved from the roll of `inner` (the nearest
-/// row of the same branch) and checked to be on that branch (its primary
-/// contact on `side` near `inner`'s).
-fn end_sample(
-    solver: &ContactSolver,
-    y: f64,
-    inner: Option<&ContactRow>,
-    side: Side,
-) -> Result<ContactRow, CurvingError> {
-    let guess = inner.map(|r| r.roll).unwrap_or(0.0);
-    let row = solver.solve_from(y, guess)?;
-    if let Some(inner) = inner {
-        if moved(&row, inner, side) > 2e-3 {
-            // the solve fell onto the other branch: the primary contact is
-            // then a secondary one; pick the contact nearest the inner row's
-            let target = inner.primary(side);
-            let mut row = row;
-            let list = match side {
-                Side::Left => &mut row.left,
-                Side::Right => &mut row.right,
-            };
-            if let Some(k) = (0..list.len()).min_by(|&i, &j| {
-                let d = |p: &ContactPoint| (p.y_wheel - target.y_wheel).abs();
-                d(&list[i]).total_cmp(&d(&list[j]))
-            }) {
-                list.swap(0, k);
-            }
-            return Ok(row);
-        }
-    }
-    Ok(row)
 }

@@ -79,12 +79,30 @@ fn norm2(v: &[f64; 5]) -> f64 {
 }
 
 /// The forward-difference Jacobian of `f` at `z` (eqs 5.9–5.10).
-pub fn jacobian(f: &mut Residual<'_>, z: &[f64; 5], fz: &[f64; 5], c: f64) -> Result<[[f64; 5]; 5], CurvingError> {
+/// The forward-difference Jacobian (eqs 5.9, 5.10). With `bounds` the
+/// difference in the first unknown stays inside them: a step that would
+/// leave the interval is taken backward, and it is at most half the
+/// interval (a geometry branch can be narrower than the step: 0.53 µm
+/// between S1002's two jumps near x_f, against `c |x|` = 0.6 µm at
+/// x = 6.25 mm), so that it never samples the geometry beyond a jump.
+pub fn jacobian(
+    f: &mut Residual<'_>,
+    z: &[f64; 5],
+    fz: &[f64; 5],
+    c: f64,
+    bounds: Option<&Bounds>,
+) -> Result<[[f64; 5]; 5], CurvingError> {
     let mut j = [[0.0; 5]; 5];
     for col in 0..5 {
-        let eps = (c * z[col].abs()).max(c);
+        let mut eps = (c * z[col].abs()).max(c);
         let mut zp = *z;
-        zp[col] += eps;
+        match bounds {
+            Some(b) if col == 0 && b.hi > b.lo => {
+                eps = eps.min(0.5 * (b.hi - b.lo));
+                zp[0] = if z[0] + eps > b.hi { z[0] - eps } else { z[0] + eps };
+            }
+            _ => zp[col] += eps,
+        }
         let h = zp[col] - z[col];
         let fp = f(&zp)?;
         for row in 0..5 {
@@ -121,7 +139,7 @@ pub fn newton(
     let mut fz = f(&z)?;
     let mut outward = 0usize;
     for it in 0..options.max_iterations {
-        let j = jacobian(f, &z, &fz, options.jacobian_step)?;
+        let j = jacobian(f, &z, &fz, options.jacobian_step, bounds.as_ref())?;
         let Some(mut dz) = newton_step(&j, &fz) else {
             return Ok(Outcome::Stalled {
                 z,
@@ -245,7 +263,7 @@ mod tests {
         };
         let z = [1.3, -1.7, 0.8, 2.5, 0.2];
         let fz = f(&z).unwrap();
-        let j = jacobian(&mut f, &z, &fz, 1e-4).unwrap();
+        let j = jacobian(&mut f, &z, &fz, 1e-4, None).unwrap();
         let exact = [
             [2.0 * z[0], 1.0, 0.0, 0.0, 0.0],
             [0.0, 3.0 * z[1] * z[1], 0.0, 0.0, 1.0],

@@ -247,13 +247,7 @@ fn solve_once(
                         } else {
                             (inner_branch, n_in.max(0.0))
                         };
-                        let (lo, hi) = geometry.branch_range(branch);
-                        let x = if hi <= tp.shift + JUMP_OFFSET {
-                            tp.shift - 2.0 * JUMP_OFFSET
-                        } else {
-                            tp.shift + 2.0 * JUMP_OFFSET
-                        }
-                        .clamp(lo, hi);
+                        let x = beside(problem, branch, tp.shift);
                         let (n_l, n_r) = match tp.side {
                             Side::Left => (n_wheel, n_other),
                             Side::Right => (n_other, n_wheel),
@@ -325,8 +319,8 @@ fn solve_once(
                         Side::Left => (n_wheel, n_other),
                         Side::Right => (n_other, n_wheel),
                     };
-                    let x_in = tp.shift - 2.0 * JUMP_OFFSET * tp.shift.signum();
-                    let x_out = tp.shift + 2.0 * JUMP_OFFSET * tp.shift.signum();
+                    let x_in = beside(problem, inner_branch, tp.shift);
+                    let x_out = beside(problem, outer_branch, tp.shift);
                     let a = (State::Single(outer_branch), [x_out, yaw, n_l, n_r, beta]);
                     let b = (State::Single(inner_branch), [x_in, yaw, n_l, n_r, beta]);
                     if n_in < n_out {
@@ -357,6 +351,20 @@ fn solve_once(
             State::Two(j) => geometry.jumps()[j].shift,
         },
     })
+}
+
+/// A shift on branch `branch` next to its end at the jump `shift`:
+/// `2 JUMP_OFFSET` inside, or the branch's midpoint if it is narrower than
+/// `4 JUMP_OFFSET` (S1002/UIC60's flange-root branch between its two jumps
+/// near x_f is 0.53 µm wide).
+fn beside(problem: &CurvingProblem, branch: usize, shift: f64) -> f64 {
+    let (lo, hi) = problem.geometry.branch_range(branch);
+    let d = (2.0 * JUMP_OFFSET).min(0.5 * (hi - lo));
+    if hi <= shift {
+        shift - d
+    } else {
+        shift + d
+    }
 }
 
 /// The two-point state at the jump at the upper (`high`) or lower end of

@@ -97,7 +97,7 @@ fn radius_sweep_into_flanging_residuals_independent() {
         validity: Validity::default(),
     };
     for direction in [CurveDirection::Right, CurveDirection::Left] {
-        let points: Vec<Operating> = [3000.0, 1000.0, 600.0, 400.0, 300.0, 200.0, 150.0, 100.0]
+        let points: Vec<Operating> = [3000.0, 1000.0, 600.0, 400.0, 300.0, 200.0, 150.0, 100.0, 90.0]
             .iter()
             .map(|&radius| Operating {
                 speed: 20.0,
@@ -113,7 +113,8 @@ fn radius_sweep_into_flanging_residuals_independent() {
             check_point(&problem, s);
             regimes.push(s.regime);
         }
-        // the sweep ends in flange contact (R = 100 m)
+        // the sweep ends in flange contact (R = 90 m; R = 100 m is the
+        // two-point contact at the flange-root jump 0.53 µm before x_f)
         assert!(matches!(regimes.last(), Some(Regime::Flange { .. })), "{regimes:?}");
     }
 }

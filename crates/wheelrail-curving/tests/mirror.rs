@@ -6,7 +6,8 @@
 //! contact ↔ the right wheel's with (Fx, Fy, Mz) → (Fx, −Fy, −Mz),
 //! y_track → −y_track, and a two-point regime's jump shift → −shift.
 //! Parameters: S1002/UIC60, W = 100 kN, μ = 0.3, heuristic; V = 20 m/s,
-//! R = 1000 (single point), 300 (two-point at a tread jump), 100 m (flange).
+//! R = 1000 (single point), 300 (two-point at a tread jump), 100 (two-point
+//! at the flange-root jump), 85 m (flange two-point contact).
 mod common;
 
 use wheelrail_contact::creep::Heuristic;
@@ -31,7 +32,7 @@ fn left_curve_mirrors_right_curve() {
         validity: Validity::default(),
     };
     let mut kinds = Vec::new();
-    for radius in [1000.0, 300.0, 100.0] {
+    for radius in [1000.0, 300.0, 100.0, 85.0] {
         let op = |direction| Operating {
             speed: 20.0,
             radius,
@@ -50,7 +51,7 @@ fn left_curve_mirrors_right_curve() {
             (Regime::SinglePoint, Regime::SinglePoint) => {}
             (Regime::TwoPointTread { shift: a }, Regime::TwoPointTread { shift: b })
             | (Regime::Flange { shift: a }, Regime::Flange { shift: b }) => {
-                assert!((a + b).abs() < 2e-6, "jump shifts {a} vs {b}")
+                assert!((a + b).abs() < 1e-9, "jump shifts {a} vs {b}")
             }
             (a, b) => panic!("regimes differ: {a:?} vs {b:?}"),
         }
@@ -70,5 +71,7 @@ fn left_curve_mirrors_right_curve() {
         }
         assert!(close(l.wheels[0].l_over_v, r.wheels[1].l_over_v, 1.0));
     }
-    assert_eq!(kinds, ["single_point", "two_point_tread", "flange"]);
+    // R = 100 m: two-point at the flange-root jump 0.53 µm before x_f;
+    // R = 85 m: the flange two-point contact
+    assert_eq!(kinds, ["single_point", "two_point_tread", "two_point_tread", "flange"]);
 }

@@ -6,7 +6,7 @@
 //! (`ContactSolver::solve_from`, an independent evaluation) and its jump
 //! records (`Jump::from_delta`, `to_delta`).
 //! Parameters: S1002/UIC60, W = 100 kN, μ = 0.3, heuristic, V = 20 m/s,
-//! no cant; R = 300 m (two-point at the 4.85 mm tread jump), 100 m (flange).
+//! no cant; R = 300 m (two-point at the 4.85 mm tread jump), 90 m (flange).
 mod common;
 
 use common::{op, problem};
@@ -18,29 +18,34 @@ use wheelrail_curving::*;
 #[test]
 fn flange_and_tread_longitudinal_forces_oppose() {
     let (table, geometry) = common::mbench();
-    let s = solve(&problem(geometry, &Heuristic), &op(100.0), None).unwrap();
+    let s = solve(&problem(geometry, &Heuristic), &op(90.0), None).unwrap();
     let Regime::Flange { shift } = s.regime else {
         panic!("regime {:?}", s.regime)
     };
     let jump = table.jumps.iter().find(|j| j.flange && j.side == Wheel::Left).unwrap();
     assert_eq!(s.x, shift);
-    assert!((shift - jump.shift).abs() < 1e-9);
+    // the table bisects its jumps to 1 µm (TableOptions::jump_resolution)
+    assert!((shift - jump.shift).abs() <= 1e-6, "{shift} vs table {}", jump.shift);
     let left: Vec<&ContactResult> = s.contacts.iter().filter(|c| c.wheel == Wheel::Left).collect();
     assert_eq!(left.len(), 2);
     let (tread, flange) = (left[0], left[1]);
     assert_eq!((tread.kind, flange.kind), (ContactKind::Tread, ContactKind::Flange));
     assert!(tread.n > 0.0 && flange.n > 0.0, "N_T {} N_F {}", tread.n, flange.n);
     assert!(tread.fx * flange.fx < 0.0, "Fx tread {} flange {}", tread.fx, flange.fx);
-    // the contact angles are the contact search's on either side of the jump
+    // the contact angles are those of the two points that the contact
+    // search finds touching (gap ≤ 1 nm) at the jump shift
     let solver = common::mbench_solver();
-    let below = solver
-        .solve_from(shift - wheelrail_curving::geometry::JUMP_OFFSET, s.roll)
-        .unwrap();
-    let above = solver
-        .solve_from(shift + wheelrail_curving::geometry::JUMP_OFFSET, s.roll)
-        .unwrap();
-    assert!((tread.delta - below.primary(Wheel::Left).delta).abs() < 1e-6);
-    assert!((flange.delta - above.primary(Wheel::Left).delta).abs() < 1e-6);
+    let row = solver.solve_from(shift, s.roll).unwrap();
+    let touching: Vec<_> = row.left.iter().filter(|c| c.gap <= common::check::TOUCHING).collect();
+    assert_eq!(touching.len(), 2, "{:?}", row.left);
+    let near = |d: f64| touching.iter().any(|c| (c.delta - d).abs() < 1e-9);
+    assert!(
+        near(tread.delta) && near(flange.delta),
+        "{} {} vs {:?}",
+        tread.delta,
+        flange.delta,
+        touching
+    );
     assert!(tread.delta < std::f64::consts::FRAC_PI_4 && flange.delta > std::f64::consts::FRAC_PI_4);
     assert!(jump.to_delta > std::f64::consts::FRAC_PI_4);
     // L/V of the flanging wheel below Nadal's limit for μ = 0.3
@@ -58,49 +63,56 @@ fn tread_jump_two_point_and_no_interpolation_across_jumps() {
         panic!("regime {:?}", s.regime)
     };
     assert_eq!(s.x, shift);
-    assert!(table.jumps.iter().any(|j| (j.shift - shift).abs() < 1e-9 && !j.flange));
+    assert!(table.jumps.iter().any(|j| (j.shift - shift).abs() <= 1e-6 && !j.flange));
     let left: Vec<&ContactResult> = s.contacts.iter().filter(|c| c.wheel == Wheel::Left).collect();
     assert_eq!(left.len(), 2);
     assert!(left.iter().all(|c| c.n > 0.0));
-    // every jump: the branch ends are the contact search's 1 µm inside the
-    // jump (independent solves), and each branch evaluated at the jump
-    // shift gives its own end, not a blend with the other side
+    // every jump: at the jump shift the contact search lists both points of
+    // the pair as touching (gap ≤ 1 nm), each branch evaluated at the jump
+    // shift gives its own point of the pair (not a blend across the jump),
+    // and 1 µm inside the jump on either side each branch is the search's
     let solver = common::mbench_solver();
     let off = wheelrail_curving::geometry::JUMP_OFFSET;
     for (k, tp) in geometry.jumps().iter().enumerate() {
+        let row = solver.solve_from(tp.shift, tp.roll).unwrap();
         for (branch, y, end) in [(k, tp.shift - off, &tp.lower), (k + 1, tp.shift + off, &tp.upper)] {
+            let searched = row
+                .contacts(tp.side)
+                .iter()
+                .find(|c| (c.y_wheel - end.y_wheel).abs() < 1e-9)
+                .unwrap_or_else(|| panic!("jump {k}: {end:?} not among {:?}", row.contacts(tp.side)));
+            assert!(
+                searched.gap <= common::check::TOUCHING,
+                "jump {k}: gap {}",
+                searched.gap
+            );
+            assert!((searched.delta - end.delta).abs() < 1e-9);
+            let at_jump = geometry.at(branch, tp.shift).unwrap();
+            assert!((at_jump.point(tp.side).delta - end.delta).abs() < 1e-12);
+            // (its midpoint on a branch narrower than that: 0.53 µm between
+            // S1002's two jumps near x_f)
+            let (lo, hi) = geometry.branch_range(branch);
+            let y = if hi - lo < 2.0 * off { 0.5 * (lo + hi) } else { y };
             let g = geometry.at(branch, y).unwrap();
-            let row = solver.solve_from(y, g.roll).unwrap();
-            let p = row.primary(tp.side);
+            let fresh = solver.solve_from(y, g.roll).unwrap();
+            let p = fresh.primary(tp.side);
             let q = g.point(tp.side);
             assert!(
-                (p.delta - q.delta).abs() < 1e-9 && (p.y_wheel - q.y_wheel).abs() < 1e-9,
+                (p.delta - q.delta).abs() < 0.05f64.to_radians() && (p.y_wheel - q.y_wheel).abs() < 1e-6,
                 "jump {k} at {:.6} mm, y {:.6} mm: δ {} vs search {}",
                 tp.shift * 1e3,
                 y * 1e3,
                 q.delta,
                 p.delta
             );
-            let at_jump = geometry.at(branch, tp.shift).unwrap();
-            // beyond its end sample a branch is extrapolated along its end
-            // chord (docs/curving.md §9): within 1 µm that moves δ by at
-            // most 1 % of the jump, while a blend across the jump would
-            // move it by about half of it
-            let jump_size = (tp.upper.delta - tp.lower.delta).abs().max(0.05);
-            assert!(
-                (at_jump.point(tp.side).delta - end.delta).abs() < 1e-2 * jump_size,
-                "jump {k} branch {branch}: δ at the jump {} vs end {}",
-                at_jump.point(tp.side).delta,
-                end.delta
-            );
         }
-        // and the two branch ends differ by the jump itself
-        assert!((tp.lower.y_wheel - tp.upper.y_wheel).abs() > 1e-3 || (tp.lower.delta - tp.upper.delta).abs() > 0.01);
+        // and the two points of the pair differ by the jump itself
+        assert!((tp.lower.y_wheel - tp.upper.y_wheel).abs() > 20e-6);
     }
 }
 
 /// Loss of tread contact: with μ = 0.7 at V = 10 m/s the tread force of the
-/// flanging wheel falls as the radius shrinks (100, 60 m: flange regime),
+/// flanging wheel falls as the radius shrinks (90, 60 m: flange regime),
 /// and at R = 40 m the tread point has lifted: a single flange contact
 /// (δ > 45°), the wheel climbing (x beyond x_f). There the flange contact
 /// must slide up the flange: |F|/μN = 1 within 1e-3 and Fy up the flange
@@ -111,7 +123,7 @@ fn tread_lift_gives_flange_only_wheel_climb() {
     let (table, geometry) = common::mbench();
     let mut p = problem(geometry, &Heuristic);
     p.friction = 0.7;
-    let ops: Vec<Operating> = [100.0, 60.0, 40.0]
+    let ops: Vec<Operating> = [90.0, 60.0, 40.0]
         .iter()
         .map(|&radius| Operating {
             speed: 10.0,

@@ -3,10 +3,10 @@
 //! not through the solver's code:
 //!
 //! * the geometry of every contact is solved again by the contact search
-//!   (`ContactSolver::solve_from`) at the solution's shift (1 µm inside the
-//!   jump on either side for the two points of a two-point wheel) and
-//!   compared with the reported δ, r, y, z and roll (the solver
-//!   interpolates a table);
+//!   (`ContactSolver::solve_from`) at the solution's shift and compared
+//!   with the reported δ, r, y, z and roll (the solver interpolates a
+//!   table); on a two-point wheel the two contacts of the search with the
+//!   smallest gaps must both touch (gap ≤ [`TOUCHING`]) at that shift;
 //! * the contact frames are built from that geometry (δ and roll of the
 //!   search), not from the solver's ε;
 //! * the creepages are derived from the searched geometry (eq 5.11 in
@@ -21,9 +21,15 @@
 use wheelrail_contact::creep::{CreepInput, CreepModel, EllipticPatch};
 use wheelrail_contact::hertz::{HertzGeometry, HertzSolution};
 use wheelrail_core::MaterialPair;
-use wheelrail_curving::geometry::JUMP_OFFSET;
 use wheelrail_curving::{CurveDirection, CurvingSolution, Regime, SpinMomentSource, WheelsetLoad};
 use wheelrail_geometry::{ContactPoint, ContactSolver, Side};
+
+/// Both points of a two-point contact touch: the search lists each with a
+/// vertical gap of at most this \[m\] (1 nm: 1e-4 of the ≈ 10–100 µm
+/// elastic approach of a loaded contact, so neither point could carry a
+/// different share of the load for it; the search's own lift tolerance is
+/// 1e-11 m).
+pub const TOUCHING: f64 = 1e-9;
 
 /// Tolerances of the comparison with the contact search.
 #[derive(Clone, Copy, Debug)]
@@ -77,28 +83,41 @@ pub fn verify(
     };
     let rho = 1.0 / r0 + s.spin_change / op.speed;
     let mut got = Measured::default();
-    // the contact search at the solution's shift, and on either side of a jump
+    // the contact search at the solution's shift
     let row_at = |y: f64| solver.solve_from(y, s.roll).unwrap();
     let centre_row = row_at(s.x);
-    let (jump_side, below, above) = match s.regime {
+    // a two-point wheel: the two contacts of the search with the smallest
+    // gaps, both touching, inner first (the inner one is the search's
+    // primary 10 nm toward the centre)
+    let two_point: Option<(Side, Vec<ContactPoint>)> = match s.regime {
         Regime::TwoPointTread { shift } | Regime::Flange { shift } => {
             let side = [Side::Left, Side::Right]
                 .into_iter()
                 .find(|&w| s.contacts.iter().filter(|c| c.wheel == w).count() == 2)
                 .unwrap();
-            (
-                Some(side),
-                Some(row_at(shift - JUMP_OFFSET)),
-                Some(row_at(shift + JUMP_OFFSET)),
-            )
+            let list = centre_row.contacts(side);
+            assert!(
+                list.len() >= 2,
+                "the search lists {} contact(s) at the jump",
+                list.len()
+            );
+            for p in &list[..2] {
+                assert!(
+                    p.gap <= TOUCHING,
+                    "two-point at {shift} m: gap {} m at δ = {}",
+                    p.gap,
+                    p.delta
+                );
+            }
+            let inward = row_at(shift - 1e-8 * shift.signum());
+            let reference = inward.primary(side).y_wheel;
+            let mut pair = vec![list[0].clone(), list[1].clone()];
+            pair.sort_by(|a, b| (a.y_wheel - reference).abs().total_cmp(&(b.y_wheel - reference).abs()));
+            Some((side, pair))
         }
-        _ => (None, None, None),
+        _ => None,
     };
-    // the roll and axle height at a jump: the mean of both sides
-    let (roll, dz) = match (&below, &above) {
-        (Some(b), Some(a)) => (0.5 * (b.roll + a.roll), 0.5 * (b.dz + a.dz)),
-        _ => (centre_row.roll, centre_row.dz),
-    };
+    let (roll, dz) = (centre_row.roll, centre_row.dz);
     got.angle = got.angle.max((roll - s.roll).abs());
     got.length = got.length.max((dz - s.dz).abs());
     let m = load.axle_load / load.gravity;
@@ -116,35 +135,9 @@ pub fn verify(
     for side in [Side::Left, Side::Right] {
         let mine: Vec<_> = s.contacts.iter().filter(|c| c.wheel == side).collect();
         // the searched point of each reported contact
-        let points: Vec<ContactPoint> = if Some(side) == jump_side {
-            let (b, a) = (below.as_ref().unwrap(), above.as_ref().unwrap());
-            let (pb, pa) = (b.primary(side).clone(), a.primary(side).clone());
-            // inner point first: below the jump for a jump at a positive shift
-            if s.x >= 0.0 {
-                vec![pb, pa]
-            } else {
-                vec![pa, pb]
-            }
-        } else if jump_side.is_some() {
-            // the other wheel at a jump: the mean of the search on both
-            // sides (its point moves smoothly; the mean is the value at
-            // the jump shift to O(1 µm²))
-            let (pb, pa) = (
-                below.as_ref().unwrap().primary(side),
-                above.as_ref().unwrap().primary(side),
-            );
-            let mean = |u: f64, v: f64| 0.5 * (u + v);
-            let mut p = pb.clone();
-            p.delta = mean(pb.delta, pa.delta);
-            p.r = mean(pb.r, pa.r);
-            p.y_track = mean(pb.y_track, pa.y_track);
-            p.z_track = mean(pb.z_track, pa.z_track);
-            p.k_wheel = mean(pb.k_wheel, pa.k_wheel);
-            p.k_rail = mean(pb.k_rail, pa.k_rail);
-            p.k_wheel_rolling = mean(pb.k_wheel_rolling, pa.k_wheel_rolling);
-            vec![p]
-        } else {
-            vec![centre_row.primary(side).clone()]
+        let points: Vec<ContactPoint> = match &two_point {
+            Some((w, pair)) if *w == side => pair.clone(),
+            _ => vec![centre_row.primary(side).clone()],
         };
         assert_eq!(points.len(), mine.len(), "contacts on the {side} wheel");
         for (c, p) in mine.iter().zip(&points) {
