@@ -17,13 +17,16 @@ mod common;
 use wheelrail_contact::creep::Heuristic;
 use wheelrail_curving::*;
 
-/// The comparison with the contact search: the solver interpolates a
-/// table of 0.1 mm rows by C¹ cubics, so its geometry differs from the
-/// search's by the interpolation error: at most 3e-7 rad in δ on the
-/// S1002 tread, but 1.1e-4 rad (1.2 µm) on the flange-root branch at
-/// x = 6.1 mm (R = 150 m), where δ turns fast (docs/curving.md §9); the
-/// creepage (φ: ρ δ-error), Hertz-axis and residual tolerances follow from
-/// it (the residuals: N · δ-error ≈ 7e-5 W there).
+/// The comparison with the contact search: the solver interpolates its
+/// samples (the table's rows, refined adaptively until every segment
+/// midpoint matches a fresh search to 2.2e-4 rad and 0.25 µm) by C¹
+/// cubics, so its geometry differs from the search's by the interpolation
+/// error: measured 3.5e-7 rad in δ on the S1002 tread, 3.1e-6 rad and
+/// 0.03 µm on the flange-root branch at x = 5.95 mm (R = 150 m), where δ
+/// turns fast (docs/curving.md §9), and below 1e-12 at the jumps, where the
+/// geometry is the search's own two-point state. The angle tolerance is the
+/// refinement's guarantee; the creepage (φ: ρ δ-error), Hertz-axis and
+/// residual tolerances follow from it (the residuals: N · δ-error).
 const TOL: common::check::Tolerances = common::check::Tolerances {
     angle: 2e-4,
     length: 2.5e-6,

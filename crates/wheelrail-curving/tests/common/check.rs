@@ -36,7 +36,7 @@ pub const TOUCHING: f64 = 1e-9;
 pub struct Tolerances {
     /// δ and roll \[rad\]
     pub angle: f64,
-    /// r, y, z \[m\]
+    /// r, y, z (track frame) and y on the wheel \[m\]
     pub length: f64,
     /// creepages [-] (φ in 1/m times 1 m)
     pub creepage: f64,
@@ -143,7 +143,12 @@ pub fn verify(
         for (c, p) in mine.iter().zip(&points) {
             let sg = sigma(side);
             got.angle = got.angle.max((c.delta - p.delta).abs());
-            for d in [c.r - p.r, c.y_track - p.y_track, c.z_track - p.z_track] {
+            for d in [
+                c.r - p.r,
+                c.y_track - p.y_track,
+                c.z_track - p.z_track,
+                c.y_wheel - p.y_wheel,
+            ] {
                 got.length = got.length.max(d.abs());
             }
             // contact frame from the searched geometry
