@@ -6,21 +6,55 @@
 //!
 //! # Branches and jumps
 //!
-//! The table's jumps ([`wheelrail_geometry::Jump`], either wheel) cut the
-//! shift axis into branches. Within a branch every quantity is a smooth
-//! function of the shift and is interpolated by a C¹ cubic Hermite
-//! interpolant through the table rows (derivatives of the parabola through
-//! three neighbouring rows). **Nothing is interpolated across a jump**: each
-//! branch ends with a sample solved by the contact search 1 µm inside the
-//! jump (the table's jumps are bisected to `jump_resolution`, 1 µm by
-//! default), on the branch's own side, and the geometry is not evaluated
-//! beyond a branch's ends except by at most that 1 µm, where it is
-//! extrapolated linearly along the chord of the end segment.
+//! The jumps of the contact points cut the shift axis into branches.
+//! Within a branch every quantity is a smooth function of the shift and is
+//! interpolated by a C¹ cubic Hermite interpolant through the samples
+//! (derivatives of the parabola through three neighbouring samples).
+//! **Nothing is interpolated across a jump.**
 //!
-//! At a jump both contact points of the jumping wheel touch: the end sample
-//! of the branch below gives the point that is left ([`TwoPoint::lower`]),
-//! the first sample of the branch above the point that is taken
-//! ([`TwoPoint::upper`]); the regime solved there is the two-point regime.
+//! A jump is located exactly (docs/curving.md §8, "Two-point contact at a
+//! jump"). Every pair of neighbouring table rows holding one of the
+//! table's jumps ([`wheelrail_geometry::Jump`], bisected by the table to
+//! 1 µm only) is bisected recursively to 1 nm wherever the primary contact
+//! moves by more than 20 µm, so that several jumps between two rows are all
+//! found (S1002/UIC60: the flange root jumps 0.53 µm before the flange).
+//! At each, with A the primary contact below and B above, the shift where
+//! both touch is solved,
+//!
+//! ```text
+//!   h(y) = g_B(y) − g_A(y) = 0        (vertical gaps of the two gap minima)
+//! ```
+//!
+//! by regula falsi to `|h| ≤ TWO_POINT_GAP` (1e-12 m). The contact state
+//! there is the [`TwoPoint`]: one roll and axle height, both points of the
+//! jumping wheel touching ([`TwoPoint::lower`] = A, [`TwoPoint::upper`] =
+//! B) and the other wheel's contact. The branch below ends with a sample at
+//! exactly that shift with A, the branch above starts there with B. Jumps
+//! are never merged, however close; the equations at a jump use exactly
+//! the pair that touches there. Assumption: the gap difference `h` is
+//! continuous across the jump (both minima exist on both sides within the
+//! search's two-point tolerance, 10 µm), true at a jump of the primary
+//! contact between two distinct minima.
+//!
+//! Beyond a branch's end samples (only Newton's trial steps go there) the
+//! geometry is extrapolated linearly along the chord of the end segment.
+//!
+//! # Adaptive refinement
+//!
+//! The samples of each branch (the table's rows and the jump samples) are
+//! refined until the interpolant at every segment midpoint matches a fresh
+//! contact search there to [`REFINE_ANGLE`] (0.0125°) in roll and δ and
+//! [`REFINE_LENGTH`] (0.25 µm) in dz, r, y_track, z_track and y_wheel of
+//! both wheels, a quarter of the promised 0.05° and 1 µm; a segment that
+//! misses is split at its midpoint (the fresh search becomes the sample)
+//! down to [`MIN_SEGMENT`]. Chosen over evaluating the search inside the
+//! equations because the interpolant stays C¹ for the finite-difference
+//! Jacobian and costs nothing per Newton step. On S1002/UIC60 (±9 mm,
+//! 0.1 mm rows) it adds 158 samples (562 midpoint searches); the largest
+//! midpoint deviation left is 2.1e-5 rad and 0.22 µm, and 401 fresh
+//! searches 1 µm apart around x_f differ by at most 0.0014° and 0.28 µm
+//! (before: 2° and 0.3 mm). [`CurvingGeometry::refinement`] reports these
+//! numbers for any profile pair.
 //!
 //! # Hertz
 //!
