@@ -15,9 +15,14 @@
 //! single-point equations a region may hold a second zero of the gap
 //! within the split angle (S1002/UIC60's tread jumps, 2° and 9° apart):
 //! the plane is shared and the exact solver spreads the load over both
-//! lobes. In the two-point equations each point gets its own region
-//! (`split_angle` 0, cut at the arc-length mid-point between the two
-//! points), since each carries its own normal force.
+//! lobes. In the two-point equations each of the two touching points (gap
+//! ≤ [`TOUCHING_GAP`] at the jump shift) gets its own region, cut at the
+//! arc-length mid-point between them (`split_angle` → 0), since each
+//! carries its own normal force; further minima of the gap within the
+//! search's two-point tolerance fall into the nearer region. A region ends
+//! at the cut toward its neighbour: contact that would reach across it is
+//! cut off there (the two regions would join into one conformal patch that
+//! one plane per region cannot represent, docs/contact.md).
 //!
 //! The normal force `N` of the equations acts along the plane's normal
 //! (the plane is the tangent plane at the contact point, inclined by
@@ -64,6 +69,17 @@ use wheelrail_geometry::{gap_surfaces_for_row, ContactSolver, GapOptions, GapSur
 /// The smallest fraction of the grid, in x and in y, that the contact may
 /// fill before the grid is refitted [-].
 pub const MIN_FILL: f64 = 0.35;
+
+/// The split angle that gives every contact point of a row its own region
+/// \[rad\] (the geometry crate takes only positive angles; two distinct
+/// contact points never have contact angles this close).
+const SPLIT_ALL: f64 = 1e-9;
+
+/// In the two-point equations, the contact points of the row with a gap
+/// below this are the ones that touch \[m\] (1 nm; the jump's two points
+/// have equal gaps to 1e-12 m, `geometry::TWO_POINT_GAP`; a loaded contact
+/// approaches by 1e-5 m or more).
+const TOUCHING_GAP: f64 = 1e-9;
 
 /// Remembered gap-surface sets (shift, wheel, split): a Newton iteration
 /// evaluates at two shifts (the iterate and its x column), both wheels.
@@ -177,10 +193,19 @@ impl ProfilePatches {
         if let Some((_, s)) = self.lock().surfaces.iter().find(|(k, _)| *k == key) {
             return Ok(std::sync::Arc::clone(s));
         }
-        let row = self.solver.solve_from(shift, roll)?;
+        let mut row = self.solver.solve_from(shift, roll)?;
+        if split {
+            // the two touching points only: a further local minimum within
+            // the search's two-point tolerance joins the nearer region
+            let list = match side {
+                Side::Left => &mut row.left,
+                Side::Right => &mut row.right,
+            };
+            list.retain(|c| c.gap <= TOUCHING_GAP);
+        }
         let options = if split {
             GapOptions {
-                split_angle: 0.0,
+                split_angle: SPLIT_ALL,
                 ..self.gap.clone()
             }
         } else {
