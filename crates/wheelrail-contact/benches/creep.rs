@@ -14,7 +14,7 @@ use wheelrail_core::{units, Material, MaterialPair};
 
 fn example1_input() -> CreepInput {
     // Moas 1987, section 4.4, Example #1.
-    let inch = 0.0254;
+    let inch = units::INCH;
     let geometry = HertzGeometry::from_radii(16.5 * inch, f64::INFINITY, f64::INFINITY, 10.0 * inch);
     let materials = MaterialPair::same(Material::steel_thesis());
     let load = 3500.0 * units::LBF;

@@ -10,7 +10,7 @@ use wheelrail_core::{units, Material, MaterialPair};
 
 fn example1() -> (HertzGeometry, f64, MaterialPair) {
     // Moas 1987, section 4.4, Example #1.
-    let inch = 0.0254;
+    let inch = units::INCH;
     let geometry = HertzGeometry::from_radii(16.5 * inch, f64::INFINITY, f64::INFINITY, 10.0 * inch);
     (
         geometry,

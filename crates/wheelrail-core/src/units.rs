@@ -84,8 +84,8 @@ const UNITS: &[(&str, Dimension, f64)] = &[
     ("µm", Dimension::Length, 1e-6),
     ("cm", Dimension::Length, 1e-2),
     ("km", Dimension::Length, 1e3),
-    ("in", Dimension::Length, 0.0254),
-    ("ft", Dimension::Length, 0.3048),
+    ("in", Dimension::Length, INCH),
+    ("ft", Dimension::Length, FOOT),
     // force
     ("N", Dimension::Force, 1.0),
     ("kN", Dimension::Force, 1e3),
@@ -104,7 +104,7 @@ const UNITS: &[(&str, Dimension, f64)] = &[
     ("m/s", Dimension::Velocity, 1.0),
     ("km/h", Dimension::Velocity, 1.0 / 3.6),
     ("mph", Dimension::Velocity, 1609.344 / 3600.0),
-    ("ft/s", Dimension::Velocity, 0.3048),
+    ("ft/s", Dimension::Velocity, FOOT),
     // angle
     ("rad", Dimension::Angle, 1.0),
     ("mrad", Dimension::Angle, 1e-3),
@@ -117,26 +117,32 @@ const UNITS: &[(&str, Dimension, f64)] = &[
     // inverse length
     ("1/m", Dimension::InverseLength, 1.0),
     ("1/mm", Dimension::InverseLength, 1e3),
-    ("1/in", Dimension::InverseLength, 1.0 / 0.0254),
-    ("1/ft", Dimension::InverseLength, 1.0 / 0.3048),
+    ("1/in", Dimension::InverseLength, 1.0 / INCH),
+    ("1/ft", Dimension::InverseLength, 1.0 / FOOT),
     // moment of inertia
     ("kg m^2", Dimension::MomentOfInertia, 1.0),
     ("kg*m^2", Dimension::MomentOfInertia, 1.0),
-    ("lb ft^2", Dimension::MomentOfInertia, LB * 0.3048 * 0.3048),
-    ("lb*ft^2", Dimension::MomentOfInertia, LB * 0.3048 * 0.3048),
+    ("lb ft^2", Dimension::MomentOfInertia, LB * FOOT * FOOT),
+    ("lb*ft^2", Dimension::MomentOfInertia, LB * FOOT * FOOT),
     // dimensionless
     ("1", Dimension::Dimensionless, 1.0),
     ("%", Dimension::Dimensionless, 1e-2),
 ];
 
+/// One inch, m (exact, international yard and pound agreement 1959).
+pub const INCH: f64 = 0.0254;
+/// One foot = 12 in, m (exact).
+pub const FOOT: f64 = 0.3048;
 /// One avoirdupois pound, kg (exact).
 pub const LB: f64 = 0.453_592_37;
-/// Standard gravity, m/s² (exact, CGPM 1901).
+/// Standard gravity g\[m/s²\] (exact, CGPM 1901): the one g of wheelrail,
+/// in the pound-force, in W = m g and in the cant deficiency
+/// φ_D = V²/(R g) − φ_SE.
 pub const STANDARD_GRAVITY: f64 = 9.806_65;
 /// One pound-force, N (exact).
 pub const LBF: f64 = LB * STANDARD_GRAVITY;
 /// One pound-force per square inch, Pa (exact).
-pub const PSI: f64 = LBF / (0.0254 * 0.0254);
+pub const PSI: f64 = LBF / (INCH * INCH);
 
 /// Why a quantity could not be read.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -64,11 +64,13 @@ pub mod fastsim;
 pub mod heuristic;
 pub mod linear;
 pub mod polach;
+pub mod registry;
 
 pub use fastsim::{Fastsim, FastsimGrid, TractionBound};
 pub use heuristic::Heuristic;
 pub use linear::Linear;
 pub use polach::{Polach, PolachFrictionDecay, DRY_RAIL_MU0};
+pub use registry::{ExactSpec, ModelKind, ModelSpec};
 
 use crate::error::CreepError;
 use crate::hertz::HertzSolution;

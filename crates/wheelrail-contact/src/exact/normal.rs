@@ -102,6 +102,28 @@ impl Default for NormalOptions {
     }
 }
 
+impl NormalOptions {
+    /// Checks a positive finite tolerance and at least one iteration
+    /// ([`ExactError::InvalidOption`]).
+    pub fn validate(&self) -> Result<(), ExactError> {
+        if !(self.tolerance > 0.0 && self.tolerance.is_finite()) {
+            return Err(ExactError::InvalidOption {
+                name: "tolerance",
+                value: self.tolerance,
+                expected: "positive and finite",
+            });
+        }
+        if self.max_iterations == 0 {
+            return Err(ExactError::InvalidOption {
+                name: "max_iterations",
+                value: 0.0,
+                expected: "≥ 1",
+            });
+        }
+        Ok(())
+    }
+}
+
 /// The solution of the normal problem.
 #[derive(Clone, Debug, PartialEq)]
 pub struct NormalSolution {
@@ -167,20 +189,7 @@ pub fn solve_normal(
         });
     }
     check_finite(gap)?;
-    if !(options.tolerance > 0.0 && options.tolerance.is_finite()) {
-        return Err(ExactError::InvalidOption {
-            name: "tolerance",
-            value: options.tolerance,
-            expected: "positive and finite",
-        });
-    }
-    if options.max_iterations == 0 {
-        return Err(ExactError::InvalidOption {
-            name: "max_iterations",
-            value: 0.0,
-            expected: "≥ 1",
-        });
-    }
+    options.validate()?;
     let value = match target {
         NormalTarget::Load(v) | NormalTarget::Approach(v) => v,
     };

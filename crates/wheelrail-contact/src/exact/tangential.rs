@@ -214,7 +214,9 @@ impl Default for TangentialOptions {
 }
 
 impl TangentialOptions {
-    fn validate(&self) -> Result<(), ExactError> {
+    /// Checks the tolerance, the iteration counts and the spin offset
+    /// ([`ExactError::InvalidOption`] naming the option).
+    pub fn validate(&self) -> Result<(), ExactError> {
         let bad = |name, value: f64, expected| Err(ExactError::InvalidOption { name, value, expected });
         if !(self.tolerance >= MIN_TOLERANCE && self.tolerance < 1.0) {
             return bad("tolerance", self.tolerance, "1e-13 ≤ tolerance < 1");

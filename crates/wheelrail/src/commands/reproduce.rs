@@ -15,14 +15,12 @@ use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
-use wheelrail_core::units::PSI;
+use wheelrail_core::units::{FOOT, INCH, PSI};
 use wheelrail_geometry::{ContactTable, Jump};
 
 const EX1_CASE: &str = include_str!("../../../../examples/thesis_ex1_hertz.toml");
 const MBENCH_CASE: &str = include_str!("../../../../examples/mbench_s1002_uic60.toml");
 const EX1_CREEP_CASE: &str = include_str!("../../../../examples/thesis_ex1_creep.toml");
-const INCH: f64 = 0.0254;
-const FOOT: f64 = 0.3048;
 
 /// What `--json` prints.
 #[derive(Serialize)]

@@ -17,12 +17,12 @@ use crate::thesis;
 use anyhow::{Context, Result};
 use serde::Serialize;
 use std::path::PathBuf;
+use wheelrail_core::units::FOOT;
 use wheelrail_curving::ContactKind;
 use wheelrail_geometry::Side;
 
 const SPEED_CASE: &str = include_str!("../../../../examples/thesis_curving_speed.toml");
 const RADIUS_CASE: &str = include_str!("../../../../examples/thesis_curving_radius.toml");
-const FOOT: f64 = 0.3048;
 
 /// R² at or above which a relation counts as "nearly linear" / "proportional".
 pub const LINEAR_R2: f64 = 0.95;

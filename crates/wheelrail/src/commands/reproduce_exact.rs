@@ -27,11 +27,10 @@ use std::path::Path;
 use wheelrail_contact::creep::{CreepInput, CreepModel, Creepage};
 use wheelrail_contact::exact::model::{Exact, ExactGrid};
 use wheelrail_contact::HertzSolution;
-use wheelrail_core::units::PSI;
+use wheelrail_core::units::{INCH, PSI};
 
 const EX1_EXACT_CASE: &str = include_str!("../../../../examples/thesis_ex1_exact.toml");
 const EX2_EXACT_CASE: &str = include_str!("../../../../examples/thesis_ex2_exact.toml");
-const INCH: f64 = 0.0254;
 
 /// Elements per direction of the Figure 19 analogue (odd, so that a row and
 /// a column of element centres lie on the axes).
