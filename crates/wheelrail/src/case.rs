@@ -59,11 +59,13 @@ pub struct RawCreep {
     pub eta: Option<RawQuantity>,
     pub phi: Option<RawQuantity>,
     pub sweep: Option<RawSweep>,
-    pub fastsim: Option<RawFastsim>,
-    pub polach: Option<RawPolach>,
+    /// `[creep.fastsim]`
+    pub fastsim: Option<crate::models::RawFastsim>,
+    /// `[creep.polach]`
+    pub polach: Option<crate::models::RawPolach>,
     pub traction_map: Option<RawTractionMap>,
     /// `[creep.exact]`
-    pub exact: Option<crate::commands::creep::RawExactCreep>,
+    pub exact: Option<crate::models::RawExact>,
 }
 
 /// `[creep.sweep]`: one creepage swept over a range.
@@ -74,30 +76,6 @@ pub struct RawSweep {
     pub from: RawQuantity,
     pub to: RawQuantity,
     pub points: Option<usize>,
-}
-
-/// `[creep.fastsim]`: FASTSIM's grid.
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawFastsim {
-    pub nx: Option<usize>,
-    pub ny: Option<usize>,
-    pub weighting: Option<String>,
-    pub bound: Option<String>,
-}
-
-/// `[creep.polach]`: Polach's reduction factors.
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawPolach {
-    pub k_a: Option<RawQuantity>,
-    pub k_s: Option<RawQuantity>,
-    /// friction decay μ = μ0 [(1 − A) e^(−B w) + A]: A
-    pub decay_a: Option<RawQuantity>,
-    /// B, a bare number in s/m
-    pub decay_b: Option<f64>,
-    /// V, the rolling speed turning creepage into slip velocity
-    pub speed: Option<RawQuantity>,
 }
 
 /// `[creep.traction_map]`: the creepage of the FASTSIM traction map.
@@ -307,6 +285,29 @@ impl CaseFile {
             );
         }
         Ok(pair)
+    }
+}
+
+/// One of a few named options of a case-file key (ignoring case), or an
+/// error naming the key and listing the options with their meaning.
+pub fn choice<T: Copy>(
+    case: &CaseFile,
+    (section, key): (&str, &str),
+    value: &str,
+    what: &str,
+    options: &[(&str, T, &str)],
+) -> Result<T> {
+    let value = value.trim().to_ascii_lowercase();
+    match options.iter().find(|o| o.0 == value) {
+        Some(o) => Ok(o.1),
+        None => {
+            let listed: Vec<String> = options.iter().map(|(n, _, d)| format!("\"{n}\" ({d})")).collect();
+            bail!(
+                "{}: \"{value}\" is not {what}; expected {}",
+                case.at(section, key),
+                listed.join(" or ")
+            )
+        }
     }
 }
 

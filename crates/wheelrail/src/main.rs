@@ -6,6 +6,7 @@
 
 mod case;
 mod commands;
+mod models;
 mod output;
 mod plot;
 mod profiles;

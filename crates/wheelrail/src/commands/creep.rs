@@ -11,30 +11,31 @@
 //! evaluated only when listed: an element costs some 500 FASTSIM cells
 //! ([`exact_work`]), and [`MAX_WORK`] counts it so.
 
-use crate::case::CaseFile;
+use crate::case::{choice, CaseFile};
 use crate::commands::hertz;
+use crate::models::{RawModels, Use};
 use crate::output::{format_number, say, Outputs};
 use crate::plot::{panel_svg, stacked_svg, traction_map_svg, Panel, Series};
 use crate::CommonArgs;
 use anyhow::{anyhow, bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use std::path::Path;
-use wheelrail_contact::creep::fastsim::{FlexibilityWeighting, TractionBound};
 use wheelrail_contact::creep::{
-    CreepInput, CreepModel, Creepage, EllipticPatch, Fastsim, FastsimGrid, Heuristic, Linear, Polach,
-    PolachFrictionDecay, TractionField, MAX_CREEPAGE, MAX_SPIN_CREEPAGE,
+    CreepInput, CreepModel, Creepage, EllipticPatch, ExactSpec, Fastsim, ModelKind, ModelSpec, Polach, TractionField,
+    MAX_CREEPAGE, MAX_SPIN_CREEPAGE,
 };
-use wheelrail_contact::exact::model::{Exact, ExactGrid};
 use wheelrail_contact::{CreepMatrix, HertzSolution};
 use wheelrail_core::{Dimension, RawQuantity};
 
-/// The models by the names case files use.
-pub const MODEL_NAMES: [&str; 5] = ["linear", "heuristic", "fastsim", "polach", "exact"];
-
 /// The models evaluated when `[creep] models` is not given (all but `exact`,
 /// whose cost is another order).
-pub const DEFAULT_MODELS: [&str; 4] = ["linear", "heuristic", "fastsim", "polach"];
+pub const DEFAULT_MODELS: [ModelKind; 4] = [
+    ModelKind::Linear,
+    ModelKind::Heuristic,
+    ModelKind::Fastsim,
+    ModelKind::Polach,
+];
 
 /// The work of one exact-theory element per evaluation, in FASTSIM cells
 /// (~16 ns each), per binary digit of the element count: an evaluation of
@@ -49,19 +50,6 @@ pub fn exact_work(nx: usize, ny: usize) -> u64 {
     let n = (nx * ny) as u64;
     n * EXACT_ELEMENT_WORK_PER_LOG2 * u64::from(n.max(2).ilog2())
 }
-
-/// `[creep.exact]`: the exact theory's grid.
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawExactCreep {
-    pub nx: Option<usize>,
-    pub ny: Option<usize>,
-    /// potential contact area = the ellipse's box × (1 + margin)
-    pub margin: Option<RawQuantity>,
-}
-
-/// FASTSIM's default grid when `[creep.fastsim]` does not set one.
-pub const FASTSIM_DEFAULT_GRID: usize = 50;
 
 /// Which creepage a sweep varies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -111,8 +99,10 @@ pub struct CreepCase {
     pub models: Vec<Box<dyn CreepModel>>,
     /// the creepage of the FASTSIM traction map
     pub map_creepage: Creepage,
+    /// FASTSIM's options (for the traction map and the work estimate)
     pub fastsim: Fastsim,
-    pub exact: Exact,
+    /// the exact model's options (for the work estimate)
+    pub exact: ExactSpec,
 }
 
 /// One evaluation, as `--json` prints it (SI; `mz` null where the model has none).
@@ -133,59 +123,46 @@ pub struct Evaluation {
     pub mu_n: f64,
 }
 
-/// The model objects named in a case file, in the order given.
+/// The models named in a case file, in the order given, with their options.
 pub fn build_models(
     case: &CaseFile,
     names: &[String],
     fastsim: Fastsim,
     polach: Polach,
-    exact: Exact,
+    exact: ExactSpec,
 ) -> Result<Vec<Box<dyn CreepModel>>> {
     let mut models: Vec<Box<dyn CreepModel>> = Vec::new();
     for (i, name) in names.iter().enumerate() {
-        let m: Box<dyn CreepModel> = match name.trim().to_ascii_lowercase().as_str() {
-            "linear" => Box::new(Linear),
-            "heuristic" => Box::new(Heuristic),
-            "fastsim" => Box::new(fastsim),
-            "polach" => Box::new(polach),
-            "exact" => Box::new(exact.clone()),
-            other => bail!(
-                "{}: unknown creep model \"{other}\"; expected one of {}",
+        let spec = match ModelKind::from_name(name) {
+            Some(ModelKind::Linear) => ModelSpec::Linear,
+            Some(ModelKind::Heuristic) => ModelSpec::Heuristic,
+            Some(ModelKind::Fastsim) => ModelSpec::Fastsim(fastsim),
+            Some(ModelKind::Polach) => ModelSpec::Polach(polach),
+            Some(ModelKind::Exact) => ModelSpec::Exact(exact),
+            None => bail!(
+                "{}: unknown creep model \"{}\"; expected one of {}",
                 case.at("creep", &format!("models[{i}]")),
-                MODEL_NAMES.join(", ")
+                name.trim().to_ascii_lowercase(),
+                ModelKind::names()
             ),
         };
-        if models.iter().any(|o| o.name() == m.name()) {
-            bail!("{}: model \"{}\" is listed twice", case.at("creep", "models"), m.name());
+        if models.iter().any(|o| o.name() == spec.name()) {
+            bail!(
+                "{}: model \"{}\" is listed twice",
+                case.at("creep", "models"),
+                spec.name()
+            );
         }
-        models.push(m);
+        // the options were checked against their keys when read
+        models.push(
+            spec.build()
+                .map_err(|e| anyhow!("{}: {e}", case.at(&format!("creep.{}", spec.name()), "")))?,
+        );
     }
     if models.is_empty() {
         bail!("{}: list at least one model", case.at("creep", "models"));
     }
     Ok(models)
-}
-
-/// One of a few named options of a case-file key, or an error listing them.
-fn choice<T: Copy>(
-    case: &CaseFile,
-    (section, key): (&str, &str),
-    value: &str,
-    what: &str,
-    options: &[(&str, T, &str)],
-) -> Result<T> {
-    let value = value.trim().to_ascii_lowercase();
-    match options.iter().find(|o| o.0 == value) {
-        Some(o) => Ok(o.1),
-        None => {
-            let listed: Vec<String> = options.iter().map(|(n, _, d)| format!("\"{n}\" ({d})")).collect();
-            bail!(
-                "{}: \"{value}\" is not {what}; expected {}",
-                case.at(section, key),
-                listed.join(" or ")
-            )
-        }
-    }
 }
 
 fn dimensionless(case: &CaseFile, key: &str, raw: &Option<RawQuantity>) -> Result<f64> {
@@ -317,103 +294,19 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
             })
         }
     };
-    let fs = c.fastsim.as_ref();
-    let grid = FastsimGrid {
-        nx: fs.and_then(|f| f.nx).unwrap_or(FASTSIM_DEFAULT_GRID),
-        ny: fs.and_then(|f| f.ny).unwrap_or(FASTSIM_DEFAULT_GRID),
+    let raw_models = RawModels {
+        fastsim: c.fastsim.as_ref(),
+        polach: c.polach.as_ref(),
+        exact: c.exact.as_ref(),
     };
-    let mut fastsim = Fastsim::new(grid).map_err(|e| anyhow!("{}: {e}", case.at("creep.fastsim", "nx / ny")))?;
-    if let Some(w) = fs.and_then(|f| f.weighting.as_deref()) {
-        fastsim = fastsim.with_weighting(choice(
-            case,
-            ("creep.fastsim", "weighting"),
-            w,
-            "a flexibility weighting",
-            &[
-                ("separate", FlexibilityWeighting::Separate, "L1, L2, L3"),
-                ("weighted", FlexibilityWeighting::Weighted, "Kalker's single L"),
-            ],
-        )?);
-    }
-    if let Some(b) = fs.and_then(|f| f.bound.as_deref()) {
-        fastsim = fastsim.with_bound(choice(
-            case,
-            ("creep.fastsim", "bound"),
-            b,
-            "a traction bound",
-            &[
-                ("parabolic", TractionBound::Parabolic, "Kalker's simplified theory"),
-                ("elliptic", TractionBound::Elliptic, "Hertz pressure"),
-            ],
-        )?);
-    }
-    let pc = c.polach.as_ref();
-    let mut polach = Polach::default();
-    if let Some(k) = pc.and_then(|p| p.k_a.as_ref()) {
-        polach.k_a = case.quantity("creep.polach", "k_a", k, Dimension::Dimensionless)?;
-    }
-    match pc.and_then(|p| p.k_s.as_ref()) {
-        Some(k) => polach.k_s = case.quantity("creep.polach", "k_s", k, Dimension::Dimensionless)?,
-        // Polach requires k_S ≤ k_A: an unset k_s follows a smaller k_a
-        None => polach.k_s = polach.k_s.min(polach.k_a),
-    }
-    if let Some(p) = pc {
-        match (&p.decay_a, p.decay_b, &p.speed) {
-            (None, None, None) => {}
-            (Some(a), Some(b), Some(v)) => {
-                polach.friction_decay = Some(PolachFrictionDecay {
-                    a_ratio: case.quantity("creep.polach", "decay_a", a, Dimension::Dimensionless)?,
-                    b_coeff: b,
-                    speed: case.quantity("creep.polach", "speed", v, Dimension::Velocity)?,
-                });
-            }
-            _ => bail!(
-                "{}: the friction decay needs all three of decay_a, decay_b (s/m) and speed",
-                case.at("creep.polach", "decay_a / decay_b / speed")
-            ),
-        }
-    }
-    polach.validate().map_err(|e| {
-        anyhow!(
-            "{}: {e}",
-            case.at("creep.polach", "k_a / k_s / decay_a / decay_b / speed")
-        )
-    })?;
+    let fastsim = raw_models.fastsim(case, Use::Creep)?;
+    let polach = raw_models.polach(case, Use::Creep)?;
     let names: Vec<String> = match &c.models {
         Some(m) => m.clone(),
-        None => DEFAULT_MODELS.iter().map(|s| s.to_string()).collect(),
+        None => DEFAULT_MODELS.iter().map(|k| k.name().to_string()).collect(),
     };
-    let ec = c.exact.as_ref();
-    let mut exact = Exact::default();
-    // default: the model's own 64 × 64 (wheelrail_contact::exact::model)
-    exact.grid = ExactGrid {
-        nx: ec.and_then(|e| e.nx).unwrap_or(exact.grid.nx),
-        ny: ec.and_then(|e| e.ny).unwrap_or(exact.grid.ny),
-    };
-    exact
-        .grid
-        .validate()
-        .map_err(|e| anyhow!("{}: {e}", case.at("creep.exact", "nx / ny")))?;
-    if exact.grid.nx * exact.grid.ny > crate::commands::contact::MAX_ELEMENTS {
-        bail!(
-            "{}: {} × {} elements is more than the {} (512 × 512) accepted",
-            case.at("creep.exact", "nx / ny"),
-            exact.grid.nx,
-            exact.grid.ny,
-            crate::commands::contact::MAX_ELEMENTS
-        );
-    }
-    if let Some(m) = ec.and_then(|e| e.margin.as_ref()) {
-        exact.margin = case.quantity("creep.exact", "margin", m, Dimension::Dimensionless)?;
-        if !(0.02..=3.0).contains(&exact.margin) {
-            bail!(
-                "{}: expected 0.02 … 3 (a fraction of the semi-axes), got {}",
-                case.at("creep.exact", "margin"),
-                exact.margin
-            );
-        }
-    }
-    let models = build_models(case, &names, fastsim, polach, exact.clone())?;
+    let exact = raw_models.exact(case, Use::Creep)?;
+    let models = build_models(case, &names, fastsim, polach, exact)?;
     let listed = |name: &str| models.iter().any(|m| m.name() == name);
     for (section, given, model) in [
         ("creep.fastsim", c.fastsim.is_some(), "fastsim"),
