@@ -8,7 +8,7 @@
 //!
 //! | module | holds |
 //! |---|---|
-//! | [`operating`] | [`Operating`] (speed, radius, direction, superelevation; cant deficiency), [`WheelsetLoad`] |
+//! | [`operating`] | [`Operating`] (speed, radius, direction, superelevation; cant deficiency and its inversions), [`WheelsetLoad`], sweeps of operating points ([`OperatingBase`], [`Sweep`]) |
 //! | [`geometry`] | [`CurvingGeometry`]: the contact table cut into branches at the jumps, Hertz ellipses; [`TwoPoint`] at each jump |
 //! | [`equations`] | creepages (eq 5.11) and the five residuals (eqs 3.41–3.51), [`residuals`] |
 //! | [`newton`] | Newton's method: forward differences, LU, line search, bounds |
@@ -42,7 +42,7 @@ pub mod solve;
 pub use equations::{residuals, Equations, Evaluation, Scales, EQUATION_NAMES};
 pub use error::CurvingError;
 pub use geometry::{CurvingGeometry, PointGeometry, TwoPoint, WheelsetGeometry};
-pub use operating::{CurveDirection, Operating, WheelsetLoad};
+pub use operating::{CurveDirection, Operating, OperatingBase, Sweep, SweepVariable, WheelsetLoad, STANDARD_GRAVITY};
 pub use problem::{CurvingProblem, NewtonOptions, Terms, Validity};
 pub use solution::{ContactKind, ContactResult, CurvingSolution, Regime, SpinMomentSource, WheelSummary};
 pub use solve::{solve, sweep};
