@@ -576,7 +576,7 @@ fn tread_delta_r_at_flange(run: &CurvingRun) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::commands::curve::ContactOut;
+    use crate::commands::curve::output::ContactOut;
 
     fn contact(wheel: Side, kind: ContactKind, n: f64, fx: f64) -> ContactOut {
         ContactOut {

@@ -1,0 +1,314 @@
+//! The records of a run: one [`PointOut`] per operating point (what
+//! `--json` prints) and `curve.csv`.
+
+use crate::output::format_number;
+use anyhow::{anyhow, Result};
+use serde::Serialize;
+use wheelrail_curving::{ContactKind, CurvingError, CurvingSolution, Operating, STANDARD_GRAVITY};
+use wheelrail_geometry::Side;
+
+/// One contact of a point, as `--json` prints it (SI; forces on the wheel).
+#[derive(Clone, Debug, Serialize)]
+pub struct ContactOut {
+    /// "left" / "right"
+    pub wheel: Side,
+    /// "tread" / "flange" (contact angle above 45°)
+    pub kind: ContactKind,
+    /// N \[N\]
+    pub n: f64,
+    /// Fx \[N\]
+    pub fx: f64,
+    /// Fy \[N\]
+    pub fy: f64,
+    /// the spin moment used in the equations \[N·m\]
+    pub mz: f64,
+    /// the creep model's own Mz \[N·m\] (null when the model gives none)
+    pub mz_model: Option<f64>,
+    /// δ \[rad\]
+    pub delta: f64,
+    /// r \[m\]
+    pub r: f64,
+    /// lateral position in the track frame \[m\]
+    pub y_track: f64,
+    /// ξ, η [-], φ \[1/m\]
+    pub xi: f64,
+    pub eta: f64,
+    pub phi: f64,
+    /// Hertz semi-axes \[m\]
+    pub a: f64,
+    pub b: f64,
+    /// Tγ \[N\]: wear number `|Fx ξ| + |Fy η| + |Mz φ|` (Mz the one used
+    /// in the equations)
+    pub wear_number: f64,
+}
+
+/// Per-wheel L/V and Nadal.
+#[derive(Clone, Debug, Serialize)]
+pub struct WheelOut {
+    pub wheel: Side,
+    /// L/V [-]: lateral force of the rail toward the track centre over the vertical force
+    pub l_over_v: f64,
+    /// Nadal's limit [-] at the track-frame angle of the wheel's loaded
+    /// flange contact (δ > 45°, δ plus the roll toward this wheel); null
+    /// when the wheel has no flange contact
+    pub nadal_limit: Option<f64>,
+    /// the largest contact angle of the wheel \[rad\]
+    pub max_delta: f64,
+    /// Tγ summed over the wheel's contacts \[N\]
+    pub wear_number: f64,
+}
+
+/// One operating point as `--json` prints it: the keys, SI, and
+/// extras. A point that failed has `converged = false`, `reason`, and null
+/// where there is no value (never NaN).
+#[derive(Clone, Debug, Serialize)]
+pub struct PointOut {
+    /// V \[m/s\]
+    pub speed: f64,
+    /// R \[m\] (null for tangent track)
+    pub radius: Option<f64>,
+    /// φ_D \[rad\]
+    pub cant_deficiency: f64,
+    /// lateral shift \[m\], positive toward the left rail
+    pub x: Option<f64>,
+    /// yaw θ about +z \[rad\]
+    pub yaw: Option<f64>,
+    /// β̇ \[rad/s\]
+    pub spin_change: Option<f64>,
+    pub contacts: Vec<ContactOut>,
+    /// the largest equation residual relative to the axle load (moments: W·a)
+    pub residual_max: Option<f64>,
+    pub converged: bool,
+    pub two_point: bool,
+    /// "single_point", "two_point_tread", "flange", "flange_only"; null when failed
+    pub regime: Option<String>,
+    /// the shift of a two-point regime \[m\]
+    pub regime_shift: Option<f64>,
+    /// angle of attack \[rad\]: `s_c θ`, positive when the wheelset's
+    /// front is turned toward the outer rail (s_c = +1 right-hand curve)
+    pub angle_of_attack: Option<f64>,
+    /// roll \[rad\]
+    pub roll: Option<f64>,
+    /// the five residuals \[N, N, N·m, N·m, N·m\] (lateral, vertical, yaw, roll, spin)
+    pub residuals: Option<[f64; 5]>,
+    pub iterations: Option<usize>,
+    pub wheels: Vec<WheelOut>,
+    /// why the point did not converge
+    pub reason: Option<String>,
+}
+
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
+/// The record of one point.
+pub fn point_out(op: &Operating, result: &Result<CurvingSolution, CurvingError>) -> PointOut {
+    let cant_deficiency = op.cant_deficiency(STANDARD_GRAVITY);
+    match result {
+        Ok(s) => {
+            let (regime_shift, regime) = match s.regime {
+                wheelrail_curving::Regime::TwoPointTread { shift } | wheelrail_curving::Regime::Flange { shift } => {
+                    (Some(shift), s.regime.name())
+                }
+                _ => (None, s.regime.name()),
+            };
+            PointOut {
+                speed: op.speed,
+                radius: finite(op.radius),
+                cant_deficiency,
+                // + 0.0 turns an exact −0 (the centred wheelset) into 0
+                x: Some(s.x + 0.0),
+                yaw: Some(s.yaw + 0.0),
+                spin_change: Some(s.spin_change + 0.0),
+                contacts: s
+                    .contacts
+                    .iter()
+                    .map(|c| ContactOut {
+                        wheel: c.wheel,
+                        kind: c.kind,
+                        n: c.n,
+                        fx: c.fx,
+                        fy: c.fy,
+                        mz: c.mz_used,
+                        mz_model: c.mz,
+                        delta: c.delta,
+                        r: c.r,
+                        y_track: c.y_track,
+                        xi: c.creepage.xi,
+                        eta: c.creepage.eta,
+                        phi: c.creepage.phi,
+                        a: c.a,
+                        b: c.b,
+                        wear_number: c.wear_number,
+                    })
+                    .collect(),
+                residual_max: Some(s.residual_max),
+                converged: s.converged,
+                two_point: s.two_point,
+                regime: Some(regime.to_string()),
+                regime_shift,
+                angle_of_attack: Some(s.angle_of_attack),
+                roll: Some(s.roll),
+                residuals: Some(s.residuals),
+                iterations: Some(s.iterations),
+                wheels: s
+                    .wheels
+                    .iter()
+                    .map(|w| WheelOut {
+                        wheel: w.wheel,
+                        l_over_v: w.l_over_v,
+                        nadal_limit: w.nadal_limit,
+                        max_delta: w.max_delta,
+                        wear_number: s
+                            .contacts
+                            .iter()
+                            .filter(|c| c.wheel == w.wheel)
+                            .map(|c| c.wear_number)
+                            .sum(),
+                    })
+                    .collect(),
+                reason: (!s.converged).then(|| {
+                    format!(
+                        "Newton stopped after {} iterations with the largest scaled residual {:e}",
+                        s.iterations, s.residual_max
+                    )
+                }),
+            }
+        }
+        Err(e) => PointOut {
+            speed: op.speed,
+            radius: finite(op.radius),
+            cant_deficiency,
+            x: None,
+            yaw: None,
+            spin_change: None,
+            contacts: Vec::new(),
+            residual_max: match e {
+                CurvingError::NotConverged { worst_residual, .. } => finite(*worst_residual),
+                _ => None,
+            },
+            converged: false,
+            two_point: false,
+            regime: None,
+            regime_shift: None,
+            angle_of_attack: None,
+            roll: None,
+            residuals: match e {
+                CurvingError::NotConverged { residuals, .. } if residuals.iter().all(|r| r.is_finite()) => {
+                    Some(*residuals)
+                }
+                _ => None,
+            },
+            iterations: match e {
+                CurvingError::NotConverged { iterations, .. } => Some(*iterations),
+                _ => None,
+            },
+            wheels: Vec::new(),
+            reason: Some(e.to_string()),
+        },
+    }
+}
+
+/// The contacts of a wheel, in the solver's order (inner point first on a
+/// two-point wheel).
+pub(super) fn wheel_contacts(p: &PointOut, wheel: Side) -> Vec<&ContactOut> {
+    p.contacts.iter().filter(|c| c.wheel == wheel).collect()
+}
+
+pub(super) fn kind_name(k: ContactKind) -> &'static str {
+    match k {
+        ContactKind::Tread => "tread",
+        ContactKind::Flange => "flange",
+    }
+}
+
+/// `curve.csv`: one row per point; per wheel two contact slots (the
+/// second empty in single-point contact); empty cells where there is no value.
+pub fn points_csv(points: &[PointOut]) -> Result<String> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut header: Vec<String> = [
+        "speed_m_s",
+        "radius_m",
+        "cant_deficiency_rad",
+        "x_m",
+        "yaw_rad",
+        "spin_change_rad_s",
+        "angle_of_attack_rad",
+        "roll_rad",
+        "regime",
+        "two_point",
+        "converged",
+        "iterations",
+        "residual_max",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    for wheel in ["left", "right"] {
+        for slot in 1..=2 {
+            for q in [
+                "kind",
+                "n_n",
+                "fx_n",
+                "fy_n",
+                "mz_nm",
+                "delta_rad",
+                "r_m",
+                "xi",
+                "eta",
+                "phi_1_m",
+                "wear_n",
+            ] {
+                header.push(format!("{wheel}{slot}_{q}"));
+            }
+        }
+        for q in ["l_over_v", "nadal_limit", "wear_n"] {
+            header.push(format!("{wheel}_{q}"));
+        }
+    }
+    header.push("reason".into());
+    w.write_record(&header)?;
+    let opt = |v: Option<f64>| v.map(format_number).unwrap_or_default();
+    for p in points {
+        let mut row: Vec<String> = vec![
+            format_number(p.speed),
+            p.radius.map(format_number).unwrap_or_else(|| "inf".into()),
+            format_number(p.cant_deficiency),
+            opt(p.x),
+            opt(p.yaw),
+            opt(p.spin_change),
+            opt(p.angle_of_attack),
+            opt(p.roll),
+            p.regime.clone().unwrap_or_default(),
+            p.two_point.to_string(),
+            p.converged.to_string(),
+            p.iterations.map(|n| n.to_string()).unwrap_or_default(),
+            opt(p.residual_max),
+        ];
+        for wheel in [Side::Left, Side::Right] {
+            let cs = wheel_contacts(p, wheel);
+            for slot in 0..2 {
+                match cs.get(slot) {
+                    Some(c) => {
+                        row.push(kind_name(c.kind).into());
+                        for v in [c.n, c.fx, c.fy, c.mz, c.delta, c.r, c.xi, c.eta, c.phi, c.wear_number] {
+                            row.push(format_number(v));
+                        }
+                    }
+                    None => row.extend(std::iter::repeat_n(String::new(), 11)),
+                }
+            }
+            match p.wheels.iter().find(|w| w.wheel == wheel) {
+                Some(wo) => {
+                    row.push(format_number(wo.l_over_v));
+                    row.push(wo.nadal_limit.map(format_number).unwrap_or_default());
+                    row.push(format_number(wo.wear_number));
+                }
+                None => row.extend(std::iter::repeat_n(String::new(), 3)),
+            }
+        }
+        row.push(p.reason.clone().unwrap_or_default());
+        w.write_record(&row)?;
+    }
+    Ok(String::from_utf8(w.into_inner().map_err(|e| anyhow!("{e}"))?)?)
+}
