@@ -441,3 +441,139 @@ fn a_partial_failure_exits_0_with_warnings_and_keeps_the_failed_points() {
     assert!(!csv.contains("NaN"));
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// The shipped speed example (2 points) with another creep model and its
+/// section, run with `--json`.
+fn run_with_model(d: &Path, name: &str, model: &str, section: &str) -> serde_json::Value {
+    let path = example_variant(
+        d,
+        "thesis_curving_speed.toml",
+        2,
+        &[
+            ("model = \"heuristic\"", &format!("model = \"{model}\"")),
+            ("[curving.sweep]", &format!("{section}\n[curving.sweep]")),
+        ],
+    );
+    let renamed = d.join(name);
+    std::fs::rename(&path, &renamed).unwrap();
+    let out = d.join(format!("{name}.out"));
+    json(&run(&[
+        "curve",
+        renamed.to_str().unwrap(),
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]))
+}
+
+/// `[curving.fastsim] bound` / `weighting` and `[curving.exact]
+/// spin_offset` reach the creep model. Second method: every loaded contact
+/// of a converged point is recomputed here with the model built directly
+/// from the library with those options, on the patch the point reports
+/// (a, b, N) and the example's steel (E = 30e6 psi = 30e6 × 4.4482216152605
+/// N / (0.0254 m)², ν = 0.30, G = E/(2(1 + ν))); its Fx, Fy must be the
+/// run's, and those of the model without the options must not (so the
+/// options made a difference).
+#[test]
+fn curving_model_options_reach_the_creep_model() {
+    use wheelrail_contact::creep::fastsim::{FlexibilityWeighting, TractionBound};
+    use wheelrail_contact::creep::{CreepInput, CreepModel, Creepage, EllipticPatch, Fastsim, FastsimGrid};
+    use wheelrail_contact::exact::model::Exact;
+
+    let d = tmp("options");
+    let e = 30e6 * 4.448_221_615_260_5 / (0.0254 * 0.0254);
+    let (nu, g) = (0.30, e / (2.0 * 1.30));
+    let fastsim = Fastsim::new(FastsimGrid { nx: 12, ny: 12 }).unwrap();
+    let mut exact = Exact::new(10, 10).unwrap();
+    let exact_plain = exact.clone();
+    exact.tangential.spin_offset = 0.25;
+    let cases: [(&str, &str, Box<dyn CreepModel>, Box<dyn CreepModel>); 2] = [
+        (
+            "fastsim",
+            "[curving.fastsim]\nnx = 12\nny = 12\nbound = \"elliptic\"\nweighting = \"weighted\"\n",
+            Box::new(
+                fastsim
+                    .with_bound(TractionBound::Elliptic)
+                    .with_weighting(FlexibilityWeighting::Weighted),
+            ),
+            Box::new(fastsim),
+        ),
+        (
+            "exact",
+            "[curving.exact]\nnx = 10\nny = 10\nspin_offset = 0.25\n",
+            Box::new(exact),
+            Box::new(exact_plain),
+        ),
+    ];
+    for (model, section, with, without) in cases {
+        let v = run_with_model(&d, &format!("{model}.toml"), model, section);
+        let mut checked = 0;
+        let mut differs = false;
+        for p in v.as_array().unwrap().iter().filter(|p| p["converged"] == true) {
+            for c in p["contacts"].as_array().unwrap() {
+                let f = |k: &str| c[k].as_f64().unwrap();
+                if f("fx") == 0.0 && f("fy") == 0.0 {
+                    continue; // unloaded
+                }
+                let patch = EllipticPatch::new(f("a"), f("b"), f("n"), g, nu).unwrap();
+                let input = CreepInput::ellipse(patch, 0.65, Creepage::new(f("xi"), f("eta"), f("phi")));
+                let ours = with.forces(&input).unwrap();
+                let scale = 0.65 * f("n");
+                for (got, want) in [(f("fx"), ours.fx), (f("fy"), ours.fy)] {
+                    assert!((got - want).abs() <= 1e-7 * scale, "{model}: {got} vs {want} in {c}");
+                }
+                let other = without.forces(&input).unwrap();
+                differs |= (other.fx - ours.fx).abs().max((other.fy - ours.fy).abs()) > 1e-4 * scale;
+                checked += 1;
+            }
+        }
+        assert!(checked >= 2, "{model}: {checked} contacts checked");
+        assert!(differs, "{model}: the options changed nothing");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// Polach's k_S ≤ k_A is one rule: `creep` and `curve` refuse k_s > k_a
+/// with the same message after the key each names.
+#[test]
+fn polach_k_s_above_k_a_is_the_same_error_in_creep_and_curve() {
+    let d = tmp("polach");
+    let creep = d.join("creep.toml");
+    std::fs::write(
+        &creep,
+        "[patch]\na = \"6 mm\"\nb = \"4 mm\"\nnormal_load = \"100 kN\"\n[creep]\nfriction = 0.3\nmodels = [\"polach\"]\n[creep.polach]\nk_a = 0.5\nk_s = 0.8\n",
+    )
+    .unwrap();
+    let curve = example_variant(
+        &d,
+        "thesis_curving_speed.toml",
+        2,
+        &[
+            ("model = \"heuristic\"", "model = \"polach\""),
+            (
+                "[curving.sweep]",
+                "[curving.polach]\nk_a = 0.5\nk_s = 0.8\n\n[curving.sweep]",
+            ),
+        ],
+    );
+    let tail = |args: &[&str], key: &str| -> String {
+        let o = common::bin().current_dir(&d).args(args).output().unwrap();
+        assert_eq!(o.status.code(), Some(1));
+        let err = String::from_utf8_lossy(&o.stderr).to_string();
+        let at = err.find(key).unwrap_or_else(|| panic!("{key} not in {err}"));
+        err[at + key.len()..].lines().next().unwrap().to_string()
+    };
+    let out = d.join("out");
+    let a = tail(
+        &["creep", creep.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        "[creep.polach] k_s",
+    );
+    let b = tail(
+        &["curve", curve.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        "[curving.polach] k_s",
+    );
+    assert_eq!(a, b);
+    assert!(a.contains("k_s <= k_a"), "{a}");
+    assert!(!out.exists());
+    std::fs::remove_dir_all(&d).unwrap();
+}
