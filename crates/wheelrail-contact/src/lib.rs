@@ -7,7 +7,7 @@
 //! |---|---|
 //! | [`hertz`] | exact Hertz: [`hertz::ellipse`] (semi-axes, p0, approach; Carlson elliptic integrals), [`hertz::stresses`] (stresses under the centre, τ_max, τ_oct) |
 //! | [`kalker`] | Kalker's linear theory: [`kalker::coefficients`] (C11, C22, C23 from Table E.3 and its asymptotes), [`kalker::matrix`] (creep-force matrix, sign convention) |
-//! | [`creep`] | creep-force models behind one trait [`creep::CreepModel`]: [`creep::linear`], [`creep::heuristic`], [`creep::fastsim`], [`creep::polach`]; sign convention |
+//! | [`creep`] | creep-force models behind one trait [`creep::CreepModel`]: [`creep::linear`], [`creep::heuristic`], [`creep::fastsim`], [`creep::polach`] (and [`exact::model`]); [`creep::registry`] names them with their options ([`creep::ModelSpec`]); sign convention |
 //! | [`literature`] | every published number used here, with its citation |
 //! | [`error`] | typed errors carrying the offending numbers |
 //!

@@ -59,7 +59,7 @@ enum Command {
         #[command(flatten)]
         common: CommonArgs,
     },
-    /// Creep forces of one contact patch: linear, heuristic, FASTSIM, Polach; one point or a sweep.
+    /// Creep forces of one contact patch: linear, heuristic, FASTSIM, Polach, exact (when listed); one point or a sweep.
     Creep {
         /// TOML case file (see docs/case-files.md)
         case: PathBuf,

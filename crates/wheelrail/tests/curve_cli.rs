@@ -487,7 +487,9 @@ fn curving_model_options_reach_the_creep_model() {
     let mut exact = Exact::new(10, 10).unwrap();
     let exact_plain = exact.clone();
     exact.tangential.spin_offset = 0.25;
-    let cases: [(&str, &str, Box<dyn CreepModel>, Box<dyn CreepModel>); 2] = [
+    // (model, its section, the model with the options, the model without)
+    type Case = (&'static str, &'static str, Box<dyn CreepModel>, Box<dyn CreepModel>);
+    let cases: [Case; 2] = [
         (
             "fastsim",
             "[curving.fastsim]\nnx = 12\nny = 12\nbound = \"elliptic\"\nweighting = \"weighted\"\n",

@@ -4,7 +4,9 @@
 //! friction coefficient μ and the creepages (ξ, η, φ), what are the
 //! tangential force (Fx, Fy) and the spin moment Mz on the wheel? The
 //! models are interchangeable through the [`CreepModel`] trait; the binary
-//! and the curving solver pick one by name.
+//! and the curving solver pick one by name through the [`registry`]
+//! ([`ModelSpec`]: the model and its options as plain data, one
+//! `validate()`, one `build()`).
 //!
 //! | model | module | saturates | Mz | traction field |
 //! |---|---|---|---|---|
@@ -12,6 +14,7 @@
 //! | modified Vermeulen–Johnson (the thesis' CURV) | [`heuristic`] | yes | as linear, scaled | no |
 //! | Kalker's simplified theory, FASTSIM | [`fastsim`] | yes | yes | yes, with stick/slip |
 //! | Polach's method | [`polach`] | yes | no (Polach 2005 gives none) | no |
+//! | Kalker's exact theory (boundary elements) | [`crate::exact::model`] | yes | yes | yes, with stick/slip; also non-Hertzian gap patches |
 //!
 //! # Frame, creepages and sign convention
 //!
@@ -46,13 +49,13 @@
 //!
 //! # Inputs
 //!
-//! A [`CreepInput`] holds the [`ContactPatch`] (today the Hertz ellipse,
+//! A [`CreepInput`] holds the [`ContactPatch`] (the Hertz ellipse,
 //! [`EllipticPatch`]: a, b, N, the combined shear modulus G and Poisson's
 //! ratio ν, and Kalker's coefficients for that ellipse computed once when
-//! the patch is made), μ and the [`Creepage`]. The patch enum is
-//! `#[non_exhaustive]`: the non-Hertzian grid patch of the exact theory is
-//! added as another variant, and a model that cannot use a patch kind
-//! returns [`CreepError::UnsupportedPatch`].
+//! the patch is made; or a non-Hertzian gap sampled on a grid,
+//! [`ContactPatch::Gap`]), μ and the [`Creepage`]. Only the exact theory
+//! can use a gap patch; the other models return
+//! [`CreepError::UnsupportedPatch`]. The patch enum is `#[non_exhaustive]`.
 //!
 //! # References
 //!

@@ -46,8 +46,8 @@
 //! is off by ~5 % at 44 × 44, ~3.5 % at 64 × 64 and ~1.8 % at 128 × 128 of
 //! the first-order extrapolated limit (Mz 3.0 %, 1.9 %, 0.9 %). 40 × 40
 //! would be 2.5 times cheaper but 3–5 % off; 64 × 64 is the coarsest power
-//! of two near the 1 % aim, at 50–100 ms per evaluation on 2 shared cores
-//! (docs/contact.md §9). Set `grid` for other trade-offs.
+//! of two near the 1 % aim; its cost is measured in docs/contact.md,
+//! "Performance". Set `grid` for other trade-offs.
 //!
 //! **Spin offset.** `tangential.spin_offset` (default 0) evaluates the spin
 //! part of the rigid slip at x + f·dx ([`super::tangential`], T2a); f = 1/6

@@ -8,8 +8,8 @@
 //! models, `traction_map.svg` / `traction_map.csv` (its traction field with
 //! the adhesion region outlined). `--json` prints an array with one object
 //! per evaluation. `exact` (Kalker's exact theory, boundary elements) is
-//! evaluated only when listed: an element costs some 500 FASTSIM cells
-//! ([`exact_work`]), and [`MAX_WORK`] counts it so.
+//! evaluated only when listed: [`MAX_WORK`] counts an element as some 500
+//! FASTSIM cells ([`exact_work`]).
 
 use crate::case::{choice, CaseFile};
 use crate::commands::hertz;
@@ -37,12 +37,10 @@ pub const DEFAULT_MODELS: [ModelKind; 4] = [
     ModelKind::Polach,
 ];
 
-/// The work of one exact-theory element per evaluation, in FASTSIM cells
-/// (~16 ns each), per binary digit of the element count: an evaluation of
-/// n elements counts `n · 50 · log2(n)` cells. Measured in release on 2
-/// cores (Example #1, 101-point ξ sweep): 6 ms per evaluation at 32×32,
-/// 29 ms at 64×64, 180 ms at 128×128, i.e. 360, 450 and 690 cells per
-/// element against 500, 600 and 700 counted.
+/// The work of one exact-theory element per evaluation, in FASTSIM cells,
+/// per binary digit of the element count: an evaluation of n elements
+/// counts `n · 50 · log2(n)` cells, a little above the measured cost
+/// (docs/contact.md, "Performance").
 pub const EXACT_ELEMENT_WORK_PER_LOG2: u64 = 50;
 
 /// The FASTSIM-cell work of one exact evaluation on an nx × ny grid.
@@ -402,7 +400,7 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
         fastsim,
         exact,
     };
-    // ~16 ns per FASTSIM cell on this machine class: 5e10 cells is ~15 minutes
+    // 5e10 FASTSIM cells is ~15 minutes (docs/contact.md, "Performance")
     if cc.work() > MAX_WORK {
         bail!(
             "{}: {} points × ({}×{} FASTSIM cells{}) is {:.1e} cell evaluations (limit {MAX_WORK:e}, ~15 min); use fewer [creep.sweep] points or a coarser [creep.fastsim] / [creep.exact] grid",
