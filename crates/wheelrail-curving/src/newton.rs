@@ -112,6 +112,18 @@ pub fn jacobian(
     Ok(j)
 }
 
+/// Newton iterations without a decrease of the best ‖F‖₂ by
+/// [`STAGNATION_DECREASE`] after which Newton gives up
+/// ([`Outcome::Stalled`]): a converging iteration decreases ‖F‖₂ at every
+/// step, and a stalled one (an iterate of a regime that has no root near
+/// it, or residuals at the noise floor of an iterative creep model) would
+/// otherwise run all `max_iterations`, each with up to 30 line-search
+/// evaluations.
+pub const STAGNATION_ITERATIONS: usize = 8;
+
+/// The relative decrease of the best ‖F‖₂ that counts as progress [-].
+pub const STAGNATION_DECREASE: f64 = 1e-3;
+
 /// Solves `J dz = −f` by LU with partial pivoting (faer); `None` when the
 /// result is not finite (singular Jacobian).
 pub fn newton_step(j: &[[f64; 5]; 5], f: &[f64; 5]) -> Option<[f64; 5]> {
@@ -138,7 +150,18 @@ pub fn newton(
     }
     let mut fz = f(&z)?;
     let mut outward = 0usize;
+    // stagnation: the best ‖F‖₂ so far and the iterations since it last
+    // fell by STAGNATION_DECREASE
+    let (mut best, mut stagnant) = (norm2(&fz), 0usize);
+    let mut exhausted = 0usize;
     for it in 0..options.max_iterations {
+        if stagnant >= STAGNATION_ITERATIONS {
+            return Ok(Outcome::Stalled {
+                z,
+                f: fz,
+                iterations: it,
+            });
+        }
         let j = jacobian(f, &z, &fz, options.jacobian_step, bounds.as_ref())?;
         let Some(mut dz) = newton_step(&j, &fz) else {
             return Ok(Outcome::Stalled {
@@ -198,6 +221,16 @@ pub fn newton(
             ft = f(&trial);
             k += 1;
         }
+        // a line search that exhausted its halvings found no descent: twice
+        // in a row, and Newton has stalled
+        exhausted = if k == 30 { exhausted + 1 } else { 0 };
+        if exhausted >= 2 {
+            return Ok(Outcome::Stalled {
+                z,
+                f: fz,
+                iterations: it + 1,
+            });
+        }
         let ft = match ft {
             Ok(v) => v,
             Err(_) => {
@@ -211,6 +244,13 @@ pub fn newton(
         let moved = (0..5).fold(0.0f64, |m, i| m.max((trial[i] - z[i]).abs()));
         z = trial;
         fz = ft;
+        let norm = norm2(&fz);
+        if norm < (1.0 - STAGNATION_DECREASE) * best {
+            best = norm;
+            stagnant = 0;
+        } else {
+            stagnant += 1;
+        }
         if moved < options.step_tolerance && max_abs(&fz) < options.residual_tolerance {
             return Ok(Outcome::Converged {
                 z,

@@ -25,7 +25,8 @@ use crate::error::CurvingError;
 use crate::geometry::JUMP_OFFSET;
 use crate::newton::{newton, Bounds, Outcome};
 use crate::operating::Operating;
-use crate::problem::CurvingProblem;
+use crate::problem::{CurvingProblem, PatchSource};
+use wheelrail_contact::creep::Heuristic;
 use crate::solution::{ContactKind, CurvingSolution, Regime, WheelSummary};
 use wheelrail_geometry::Side;
 
@@ -76,7 +77,9 @@ fn from_scaled(z: &[f64; 5], scale: &[f64; 5]) -> [f64; 5] {
 
 /// Solves one operating point, starting from `start` (the previous point
 /// of a sweep) or, without one, from the centred wheelset (x = 0, θ = 0,
-/// N_L = N_R = W/2, β̇ = 0). See the module docs for the regimes.
+/// N_L = N_R = W/2, β̇ = 0); on profile patches, without a start, first
+/// from the solution with the heuristic law on Hertz ellipses
+/// ([`PatchSource::Profiles`]). See the module docs for the regimes.
 ///
 /// Without a start, when Newton fails from the centred wheelset (a sharp
 /// curve saturates the creep forces, the Jacobian loses the shift), the
@@ -91,6 +94,13 @@ pub fn solve(
 ) -> Result<CurvingSolution, CurvingError> {
     operating.validate()?;
     validate_problem(problem)?;
+    if start.is_none() {
+        if let Some(s) = surrogate_start(problem, operating) {
+            if let Ok(r) = solve_once(problem, operating, Some(&s)) {
+                return Ok(r);
+            }
+        }
+    }
     let direct = solve_once(problem, operating, start);
     if direct.is_ok() || start.is_some() {
         return direct;
@@ -130,6 +140,24 @@ pub fn solve(
     s.operating = *operating;
     s.iterations = iterations;
     Ok(s)
+}
+
+/// Without a start, a model on profile patches (each evaluation an exact
+/// half-space solve, milliseconds) starts from the solution of the same
+/// point with the thesis' heuristic law on Hertz ellipses (microseconds):
+/// the regime search and a cold Newton start, which cost hundreds of
+/// evaluations, are then paid on the cheap model (docs/curving.md §10).
+/// `None` for Hertz patches, or when the surrogate does not converge.
+fn surrogate_start(problem: &CurvingProblem, operating: &Operating) -> Option<CurvingSolution> {
+    let PatchSource::Profiles(_) = problem.patches else {
+        return None;
+    };
+    let surrogate = CurvingProblem {
+        model: &Heuristic,
+        patches: PatchSource::Hertz,
+        ..*problem
+    };
+    solve(&surrogate, operating, None).ok()
 }
 
 fn solve_once(

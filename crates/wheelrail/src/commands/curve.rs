@@ -39,12 +39,14 @@ use anyhow::{anyhow, bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use output::wheel_contacts;
 use std::path::Path;
-use wheelrail_contact::creep::{CreepModel, ModelSpec};
+use wheelrail_contact::creep::{CreepModel, ExactSpec, ModelSpec};
+use wheelrail_contact::exact::NormalOptions;
+use wheelrail_contact::problem::ProblemOptions;
 use wheelrail_curving::{
-    CurvingError, CurvingGeometry, CurvingProblem, CurvingSolution, NewtonOptions, Operating, Terms, Validity,
-    WheelsetLoad,
+    CurvingError, CurvingGeometry, CurvingProblem, CurvingSolution, NewtonOptions, Operating, PatchSource,
+    ProfilePatches, Terms, Validity, WheelsetLoad,
 };
-use wheelrail_geometry::{contact_table, ContactSolver, Side};
+use wheelrail_geometry::{contact_table, ContactSolver, GapOptions, Side};
 
 /// The solver's inputs built from a case: contact geometry and creep model.
 pub struct Prepared {
@@ -56,6 +58,8 @@ pub struct Prepared {
     pub newton: NewtonOptions,
     /// x_f toward the left and the right \[m\]
     pub x_f: (Option<f64>, Option<f64>),
+    /// each contact's patch from the profiles (`contact_patch = "profiles"`)
+    pub patches: Option<ProfilePatches>,
 }
 
 impl CurveCase {
@@ -69,9 +73,33 @@ impl CurveCase {
         let geometry =
             CurvingGeometry::new(&solver, &table, &self.materials).context("the curving geometry (branches, Hertz)")?;
         let c = &self.curving;
+        // profile patches: the exact model starts each rolling solve from the
+        // last traction on the contact's kept grid, and accepts contact at the
+        // grid's edges (checked by the patches, which know the surface's ends)
+        let (spec, patches) = match (&c.model, c.profile_patches) {
+            (ModelSpec::Exact(e), true) => {
+                let e = ExactSpec {
+                    warm_start: true,
+                    normal: NormalOptions {
+                        allow_edge_contact: true,
+                        ..e.normal
+                    },
+                    ..*e
+                };
+                let options = ProblemOptions {
+                    nx: e.grid.nx,
+                    ny: e.grid.ny,
+                    normal: e.normal,
+                    tangential: e.tangential,
+                    ..ProblemOptions::default()
+                };
+                let patches = ProfilePatches::new(solver.clone(), GapOptions::default(), options, self.materials);
+                (ModelSpec::Exact(e), Some(patches))
+            }
+            (spec, _) => (*spec, None),
+        };
         // checked against its keys when read
-        let model = c
-            .model
+        let model = spec
             .build()
             .map_err(|e| anyhow!("[curving.{}]: {e}", c.model.name()))?;
         let mut newton = NewtonOptions::default();
@@ -89,6 +117,7 @@ impl CurveCase {
             model,
             newton,
             x_f,
+            patches,
         })
     }
 }
@@ -108,7 +137,10 @@ pub fn solve_all(
         newton: prepared.newton,
         terms: Terms::default(),
         validity: Validity::default(),
-        patches: wheelrail_curving::PatchSource::Hertz,
+        patches: match &prepared.patches {
+            Some(p) => PatchSource::Profiles(p),
+            None => PatchSource::Hertz,
+        },
     };
     let ops = case.operating_points();
     let results = wheelrail_curving::sweep(&problem, &ops, tick);
@@ -201,10 +233,11 @@ fn print_text(case: &CurveCase, prepared: &Prepared, points: &[PointOut]) {
     let c = &case.curving;
     let mm = |v: Option<f64>| v.map(|v| format!("{:.3} mm", v * 1e3)).unwrap_or_else(|| "none".into());
     say(format!(
-        "W = {:.1} N, μ = {}, model {}, {}-hand curve, φ_SE = {:.5} rad; semi-gauge a = {:.4} m (contact points, centred); x_f left {}, right {}",
+        "W = {:.1} N, μ = {}, model {} on {} patches, {}-hand curve, φ_SE = {:.5} rad; semi-gauge a = {:.4} m (contact points, centred); x_f left {}, right {}",
         c.axle_load,
         c.friction,
         c.model.name(),
+        if c.profile_patches { "profile" } else { "Hertz" },
         if c.right_hand { "right" } else { "left" },
         c.superelevation,
         prepared.geometry.semi_gauge(),

@@ -26,6 +26,8 @@ pub struct RawCurving {
     pub friction: RawQuantity,
     /// creep-force model name
     pub model: Option<String>,
+    /// `"hertz"` (default) or `"profiles"`: the patch of each contact
+    pub contact_patch: Option<String>,
     /// V (unless swept or derived from a cant-deficiency sweep)
     pub speed: Option<RawQuantity>,
     /// R (unless swept or derived)
@@ -82,6 +84,9 @@ pub struct CurvingInputs {
     pub friction: f64,
     /// the creep model with its options (`[curving] model`, `[curving.<model>]`)
     pub model: ModelSpec,
+    /// each contact's patch from the real profiles (`contact_patch = "profiles"`)
+    /// instead of the Hertz ellipse
+    pub profile_patches: bool,
     /// +1 right-hand curve, −1 left-hand
     pub right_hand: bool,
     /// φ_SE \[rad\]
@@ -244,6 +249,16 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
         exact: c.exact.as_ref(),
     }
     .spec(case, Use::Curving, kind)?;
+    let profile_patches = match &c.contact_patch {
+        None => false,
+        Some(p) => name_choice(case, SECTION, "contact_patch", p, &[("hertz", false), ("profiles", true)])?,
+    };
+    if profile_patches && kind != ModelKind::Exact {
+        bail!(
+            "{}: \"profiles\" patches are non-Hertzian: only model = \"exact\" (Kalker's exact theory) solves them; \"{kind}\" takes the Hertz ellipse (contact_patch = \"hertz\")",
+            case.at(SECTION, "contact_patch")
+        );
+    }
     let so = c.solver.as_ref();
     let tolerance = so.and_then(|s| s.tolerance);
     if let Some(t) = tolerance {
@@ -276,6 +291,7 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
         axle_load,
         friction,
         model,
+        profile_patches,
         right_hand,
         superelevation,
         speed,

@@ -34,9 +34,15 @@ pub struct ContactOut {
     pub xi: f64,
     pub eta: f64,
     pub phi: f64,
-    /// Hertz semi-axes \[m\]
+    /// Hertz semi-axes \[m\] (0 on a profile patch)
     pub a: f64,
     pub b: f64,
+    /// the patch of the creep forces: `"hertz"` or `"profiles"`
+    pub patch: &'static str,
+    /// contact area \[m²\] (π a b for a Hertz ellipse)
+    pub area: f64,
+    /// largest contact pressure \[Pa\]
+    pub p_max: f64,
     /// Tγ \[N\]: wear number `|Fx ξ| + |Fy η| + |Mz φ|` (Mz the one used
     /// in the equations)
     pub wear_number: f64,
@@ -139,6 +145,9 @@ pub fn point_out(op: &Operating, result: &Result<CurvingSolution, CurvingError>)
                         phi: c.creepage.phi,
                         a: c.a,
                         b: c.b,
+                        patch: c.patch,
+                        area: c.area,
+                        p_max: c.p_max,
                         wear_number: c.wear_number,
                     })
                     .collect(),
@@ -257,6 +266,8 @@ pub fn points_csv(points: &[PointOut]) -> Result<String> {
                 "xi",
                 "eta",
                 "phi_1_m",
+                "area_m2",
+                "p_max_pa",
                 "wear_n",
             ] {
                 header.push(format!("{wheel}{slot}_{q}"));
@@ -291,11 +302,24 @@ pub fn points_csv(points: &[PointOut]) -> Result<String> {
                 match cs.get(slot) {
                     Some(c) => {
                         row.push(kind_name(c.kind).into());
-                        for v in [c.n, c.fx, c.fy, c.mz, c.delta, c.r, c.xi, c.eta, c.phi, c.wear_number] {
+                        for v in [
+                            c.n,
+                            c.fx,
+                            c.fy,
+                            c.mz,
+                            c.delta,
+                            c.r,
+                            c.xi,
+                            c.eta,
+                            c.phi,
+                            c.area,
+                            c.p_max,
+                            c.wear_number,
+                        ] {
                             row.push(format_number(v));
                         }
                     }
-                    None => row.extend(std::iter::repeat_n(String::new(), 11)),
+                    None => row.extend(std::iter::repeat_n(String::new(), 13)),
                 }
             }
             match p.wheels.iter().find(|w| w.wheel == wheel) {
