@@ -26,8 +26,8 @@ use crate::geometry::JUMP_OFFSET;
 use crate::newton::{newton, Bounds, Outcome};
 use crate::operating::Operating;
 use crate::problem::{CurvingProblem, PatchSource};
-use wheelrail_contact::creep::Heuristic;
 use crate::solution::{ContactKind, CurvingSolution, Regime, WheelSummary};
+use wheelrail_contact::creep::Heuristic;
 use wheelrail_geometry::Side;
 
 /// Most regime changes per point.

@@ -579,3 +579,79 @@ fn polach_k_s_above_k_a_is_the_same_error_in_creep_and_curve() {
     assert!(!out.exists());
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// curve_on_profile_patches
+///
+/// Source: equilibrium recomputed from the printed numbers (a second
+/// method: the vertical equation of docs/curving.md §5 without cant,
+/// Σ (Fy sin ε + N cos ε) = W with ε = roll + σ δ per contact, evaluated
+/// here from the JSON's N, Fy, δ and roll), and the model rule of
+/// docs/case-files.md (`contact_patch = "profiles"` needs `model = "exact"`).
+/// Goal: `examples/mbench_curving_profiles.toml` on 2 points (R = 1000 and
+/// 400 m) converges; every loaded contact reports `patch = "profiles"`, a
+/// positive finite area and p_max, `a = b = 0`; the vertical equation holds
+/// to 1e-6 W; `curve.csv` has the area and p_max columns; with another
+/// model the case is refused naming `[curving] contact_patch`.
+#[test]
+fn curve_on_profile_patches() {
+    let d = tmp("profile_patches");
+    let case = example_variant(
+        &d,
+        "mbench_curving_profiles.toml",
+        2,
+        &[
+            ("from = \"3000 m\"", "from = \"1000 m\""),
+            ("to = \"150 m\"", "to = \"400 m\""),
+        ],
+    );
+    let out = d.join("out");
+    let v = json(&run(&[
+        "curve",
+        case.to_str().unwrap(),
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
+    let w = 137.8e3;
+    let points = v.as_array().unwrap();
+    assert_eq!(points.len(), 2);
+    for p in points {
+        assert_eq!(p["converged"], true, "{p}");
+        let roll = p["roll"].as_f64().unwrap();
+        let mut vertical = 0.0;
+        for c in p["contacts"].as_array().unwrap() {
+            let f = |k: &str| c[k].as_f64().unwrap();
+            let sigma = if c["wheel"] == "left" { 1.0 } else { -1.0 };
+            let eps = roll + sigma * f("delta");
+            vertical += f("fy") * eps.sin() + f("n") * eps.cos();
+            if f("n") > 0.0 {
+                assert_eq!(c["patch"], "profiles");
+                assert!(f("area") > 0.0 && f("area").is_finite(), "{c}");
+                assert!(f("p_max") > 0.0 && f("p_max").is_finite(), "{c}");
+                assert_eq!(f("a"), 0.0);
+                assert_eq!(f("b"), 0.0);
+            }
+        }
+        assert!((vertical - w).abs() < 1e-6 * w, "Σ F_z = {vertical} vs W = {w}");
+    }
+    let csv = std::fs::read_to_string(out.join("curve.csv")).unwrap();
+    assert!(
+        csv.lines().next().unwrap().contains("left1_area_m2"),
+        "header: {}",
+        csv.lines().next().unwrap()
+    );
+    assert!(csv.lines().next().unwrap().contains("left1_p_max_pa"));
+    // another model cannot take a non-Hertzian patch
+    let text = std::fs::read_to_string(&case)
+        .unwrap()
+        .replace("model = \"exact\"", "model = \"heuristic\"");
+    let text = text.replace("[curving.exact]\nnx = 32\nny = 32\n", "");
+    let bad = d.join("heuristic_profiles.toml");
+    std::fs::write(&bad, text).unwrap();
+    common::fails_with(
+        &["curve", bad.to_str().unwrap()],
+        &d,
+        &["[curving] contact_patch", "only model = \"exact\""],
+    );
+    std::fs::remove_dir_all(&d).unwrap();
+}

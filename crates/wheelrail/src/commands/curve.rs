@@ -99,9 +99,7 @@ impl CurveCase {
             (spec, _) => (*spec, None),
         };
         // checked against its keys when read
-        let model = spec
-            .build()
-            .map_err(|e| anyhow!("[curving.{}]: {e}", c.model.name()))?;
+        let model = spec.build().map_err(|e| anyhow!("[curving.{}]: {e}", c.model.name()))?;
         let mut newton = NewtonOptions::default();
         if let Some(t) = c.tolerance {
             newton.step_tolerance = t;

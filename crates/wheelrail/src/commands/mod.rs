@@ -9,3 +9,4 @@ pub mod profile;
 pub mod reproduce;
 pub mod reproduce_curving;
 pub mod reproduce_exact;
+pub mod reproduce_patches;

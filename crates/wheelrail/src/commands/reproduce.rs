@@ -45,7 +45,7 @@ struct GeometrySummary {
 
 pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     let dir = out.unwrap_or_else(|| PathBuf::from("out/report"));
-    let steps = 5;
+    let steps = 6;
     let bar = ProgressBar::new(steps)
         .with_style(ProgressStyle::with_template("{spinner} [{pos}/{len}] {msg}").expect("static template"));
 
@@ -71,6 +71,11 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     let exact = crate::commands::reproduce_exact::compute(&f7_case).context("exact theory")?;
     bar.inc(1);
 
+    bar.set_message("steady curving on Hertz ellipses and on the profiles' contact patches");
+    let patch_runs =
+        crate::commands::reproduce_patches::compute().context("curving on the profiles' contact patches")?;
+    bar.inc(1);
+
     bar.set_message("writing the report");
     let mut files = Outputs::default();
     let mut report = Report::default();
@@ -84,6 +89,8 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     let f7_rows = figure7_section(&f7_case, &f7, &mut report, &mut files)?;
     let exact_out = crate::commands::reproduce_exact::sections(&exact, &f7_case, &f7, &mut report, &mut files)?;
     crate::commands::reproduce_curving::section(&mut report, &mut files).context("section 5.4, steady curving")?;
+    crate::commands::reproduce_patches::section(&patch_runs, &mut report, &mut files)
+        .context("curving on the profiles' contact patches")?;
     later_section(&mut report);
     let html = report.html(
         "wheelrail: the examples of Moas (1987), reproduced",

@@ -251,7 +251,13 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
     .spec(case, Use::Curving, kind)?;
     let profile_patches = match &c.contact_patch {
         None => false,
-        Some(p) => name_choice(case, SECTION, "contact_patch", p, &[("hertz", false), ("profiles", true)])?,
+        Some(p) => name_choice(
+            case,
+            SECTION,
+            "contact_patch",
+            p,
+            &[("hertz", false), ("profiles", true)],
+        )?,
     };
     if profile_patches && kind != ModelKind::Exact {
         bail!(

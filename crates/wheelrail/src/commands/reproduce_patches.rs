@@ -1,0 +1,154 @@
+//! `wheelrail reproduce`, beyond the thesis: steady curving with Kalker's
+//! exact theory on the Hertz ellipse of each contact against the same
+//! model on the real contact patches of the profiles (the thesis' reason
+//! to exist: flange and worn-profile contact is non-Hertzian, its §1.1),
+//! from `examples/mbench_curving_profiles.toml` and the same case with
+//! `contact_patch = "hertz"`. The numbers and the reasons for the
+//! differences: docs/curving.md §10.
+
+use crate::case::CaseFile;
+use crate::commands::curve::{self, PointOut};
+use crate::output::Outputs;
+use crate::plot::{stacked_svg, Panel, Series};
+use crate::report::Report;
+use anyhow::{Context, Result};
+use std::path::PathBuf;
+use wheelrail_geometry::Side;
+
+const CASE: &str = include_str!("../../../../examples/mbench_curving_profiles.toml");
+const NAME: &str = "mbench_curving_profiles.toml";
+
+/// The two runs of the comparison.
+pub struct PatchRuns {
+    /// on Hertz ellipses
+    pub hertz: Vec<PointOut>,
+    /// on the profiles' contact patches
+    pub profiles: Vec<PointOut>,
+}
+
+/// Solves the example on both patch sources.
+pub fn compute() -> Result<PatchRuns> {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples")
+        .join(NAME);
+    let file = CaseFile::from_text(CASE, &path)?;
+    let profiles_case = curve::load_case(&file)?;
+    let mut hertz_case = curve::load_case(&file)?;
+    hertz_case.curving.profile_patches = false;
+    let run = |case: &curve::CurveCase| -> Result<Vec<PointOut>> {
+        let prepared = case.prepare().with_context(|| format!("examples/{NAME}"))?;
+        Ok(curve::solve_all(case, &prepared, &mut |_| {})
+            .iter()
+            .map(|(op, r)| curve::point_out(op, r))
+            .collect())
+    };
+    Ok(PatchRuns {
+        hertz: run(&hertz_case)?,
+        profiles: run(&profiles_case)?,
+    })
+}
+
+/// Sum of a quantity over the contacts of one wheel.
+fn wheel_sum(p: &PointOut, wheel: Side, q: impl Fn(&curve::output::ContactOut) -> f64) -> f64 {
+    p.contacts.iter().filter(|c| c.wheel == wheel).map(q).sum()
+}
+
+/// The curve of `q` against the curvature 1000/R \[1/km\] over the converged points.
+fn curve_of(points: &[PointOut], q: &dyn Fn(&PointOut) -> f64) -> Vec<(f64, f64)> {
+    points
+        .iter()
+        .filter(|p| p.converged)
+        .filter_map(|p| p.radius.map(|r| (1e3 / r, q(p))))
+        .collect()
+}
+
+/// The report section.
+pub fn section(runs: &PatchRuns, report: &mut Report, files: &mut Outputs) -> Result<()> {
+    report.heading("Beyond the thesis: steady curving on the real (non-Hertzian) contact patches");
+    report.para("The thesis' motivation (§1.1, §1.3): in curving the contact moves toward the flange, and on worn profiles the curvatures vary across the patch, so a Hertz ellipse from the curvatures at the contact point misrepresents the patch. Here the same free wheelset (S1002 on UIC60, axle load 137.8 kN, μ = 0.3, V = 20 m/s, no cant, radius 3000 → 150 m) is solved twice with Kalker's exact theory (32 × 32 elements per patch): on the Hertz ellipse of each contact (\"hertz\") and on the undeformed gap of the two profiles at the current shift, one contact region per contact (\"profiles\"; docs/curving.md §10). Case file: examples/mbench_curving_profiles.toml.");
+    let x_mm = |p: &PointOut| p.x.unwrap_or(f64::NAN) * 1e3;
+    let yaw = |p: &PointOut| p.yaw.unwrap_or(f64::NAN) * 1e3;
+    let fy = |w: Side| move |p: &PointOut| wheel_sum(p, w, |c| c.fy) * 1e-3;
+    let mz = |w: Side| move |p: &PointOut| wheel_sum(p, w, |c| c.mz);
+    let label = "curvature 1000/R [1/km]";
+    let panel = |title: &str, y_label: &str, q: &dyn Fn(&PointOut) -> f64| Panel {
+        title: title.into(),
+        x_label: label.into(),
+        y_label: y_label.into(),
+        series: vec![
+            Series::line("Hertz ellipse", curve_of(&runs.hertz, q)),
+            Series::points("profiles", curve_of(&runs.profiles, q)),
+        ],
+    };
+    let panels = [
+        panel(
+            "lateral shift x (positive toward the outer, left rail)",
+            "x [mm]",
+            &x_mm,
+        ),
+        panel("yaw θ", "θ [mrad]", &yaw),
+        panel("left (outer) wheel: lateral creep force Fy", "Fy [kN]", &fy(Side::Left)),
+        panel(
+            "right (inner) wheel: lateral creep force Fy",
+            "Fy [kN]",
+            &fy(Side::Right),
+        ),
+        panel("left (outer) wheel: spin moment Mz", "Mz [N·m]", &mz(Side::Left)),
+        panel("right (inner) wheel: spin moment Mz", "Mz [N·m]", &mz(Side::Right)),
+    ];
+    let file = "curving_hertz_vs_profiles.svg";
+    files.add(
+        file,
+        stacked_svg(
+            "Exact theory on Hertz ellipses and on the profiles' contact patches",
+            &panels,
+            900,
+            260,
+        )?,
+    );
+    report.figure(file, "Lateral shift, yaw, and the lateral creep force and spin moment of each wheel (summed over its contacts in two-point contact) against the curvature, S1002/UIC60, exact theory on 32 × 32 elements: on the Hertz ellipse of each contact (line) and on the real contact patch from the profiles (dots).");
+    let mut rows = Vec::new();
+    for (h, p) in runs.hertz.iter().zip(&runs.profiles) {
+        let (Some(r), true, true) = (h.radius, h.converged, p.converged) else {
+            continue;
+        };
+        let pair = |a: f64, b: f64, d: usize| format!("{a:.d$} / {b:.d$}");
+        rows.push(vec![
+            format!("{r:.0}"),
+            format!(
+                "{} / {}",
+                h.regime.as_deref().unwrap_or(""),
+                p.regime.as_deref().unwrap_or("")
+            ),
+            pair(x_mm(h), x_mm(p), 3),
+            pair(yaw(h), yaw(p), 3),
+            pair(fy(Side::Left)(h), fy(Side::Left)(p), 2),
+            pair(mz(Side::Left)(h), mz(Side::Left)(p), 1),
+            pair(fy(Side::Right)(h), fy(Side::Right)(p), 2),
+            pair(mz(Side::Right)(h), mz(Side::Right)(p), 1),
+            pair(
+                wheel_sum(h, Side::Left, |c| c.area) * 1e6,
+                wheel_sum(p, Side::Left, |c| c.area) * 1e6,
+                1,
+            ),
+        ]);
+    }
+    report.table(
+        &[
+            "R [m]",
+            "regime (hertz / profiles)",
+            "x [mm]",
+            "θ [mrad]",
+            "left Fy [kN]",
+            "left Mz [N·m]",
+            "right Fy [kN]",
+            "right Mz [N·m]",
+            "left area [mm²]",
+        ],
+        &rows,
+    );
+    report.para("Why they differ: on the S1002/UIC60 tread the gap near the contact point is far from the quadratic of its curvatures. Within a few millimetres of lateral shift the rigid contact point jumps between tread points (at 0.21 and 4.85 mm), and near the jumps the gap has two shallow minima; the Hertz ellipse of the one touching point sees only its local curvatures, while the real patch spreads over both (one region with two pressure lobes) and is wider across the track. A wider patch carries a larger spin moment (Mz grows with the fourth power of the patch size) and shifts the balance of the yaw moment, so the wheelset leaves the two-point regime at the tread jumps at other radii than on Hertz ellipses, and x differs by up to about 1 mm there. On the sharp curves, where the contact sits on the flange root with a nearly constant curvature, the two agree to a few per cent.");
+    files.add("curving_hertz_points.csv", curve::points_csv(&runs.hertz)?);
+    files.add("curving_profiles_points.csv", curve::points_csv(&runs.profiles)?);
+    Ok(())
+}
