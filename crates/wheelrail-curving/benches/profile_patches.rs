@@ -5,7 +5,7 @@
 //! μ = 0.3, V = 20 m/s, no cant; 32 × 32 elements per patch, tolerance
 //! 1e-8, the model's warm start on. Prints the time per converged point,
 //! the Newton iterations, the grids found, and the comparison table of
-//! docs/curving.md §10 (x, yaw, per contact N, Fy, Mz, area).
+//! docs/curving.md §11 (x, yaw, per contact N, Fy, Mz, area).
 //!
 //! Run: `cargo bench -p wheelrail-curving --bench profile_patches`. Not a
 //! criterion loop: one sweep takes tens of seconds; it is run once per

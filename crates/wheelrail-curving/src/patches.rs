@@ -2,7 +2,7 @@
 //! equations gets the undeformed gap of its own contact region at the
 //! current shift (`wheelrail_geometry::gap`), for a non-Hertzian creep
 //! model (Kalker's exact theory, `wheelrail_contact::exact`), instead of a
-//! Hertz ellipse (docs/curving.md §10).
+//! Hertz ellipse (docs/curving.md §11).
 //!
 //! # What one contact's patch is
 //!
@@ -53,7 +53,7 @@
 //! A Jacobian column that changes only the yaw or β̇ changes only the
 //! creepages: the exact model's cache reuses the normal solution; with
 //! the model's warm start every rolling solve starts from the last
-//! traction on the same grid. Measured costs: docs/curving.md §10.
+//! traction on the same grid. Measured costs: docs/curving.md §11.
 
 use crate::error::CurvingError;
 use crate::geometry::PointGeometry;

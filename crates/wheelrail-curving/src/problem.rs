@@ -113,7 +113,7 @@ pub struct CurvingProblem<'a> {
 }
 
 /// Where the creep model's patch of each contact comes from
-/// (docs/curving.md §10).
+/// (docs/curving.md §11).
 #[derive(Clone, Copy, Debug, Default)]
 pub enum PatchSource<'a> {
     /// the Hertz ellipse of the contact point's curvatures, `a, b ∝ N^(1/3)`

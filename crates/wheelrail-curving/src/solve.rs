@@ -146,7 +146,7 @@ pub fn solve(
 /// half-space solve, milliseconds) starts from the solution of the same
 /// point with the thesis' heuristic law on Hertz ellipses (microseconds):
 /// the regime search and a cold Newton start, which cost hundreds of
-/// evaluations, are then paid on the cheap model (docs/curving.md §10).
+/// evaluations, are then paid on the cheap model (docs/curving.md §11).
 /// `None` for Hertz patches, or when the surrogate does not converge.
 fn surrogate_start(problem: &CurvingProblem, operating: &Operating) -> Option<CurvingSolution> {
     let PatchSource::Profiles(_) = problem.patches else {

@@ -67,7 +67,12 @@
 //! clones (an `Arc<Mutex<..>>`, held only to look up and insert, never
 //! during a solve; no global state); since the key holds everything the
 //! prepared patch depends on, sharing it cannot change a result.
-//! Patches above [`CACHE_MAX_ELEMENTS`] (256 × 256) are not cached.
+//! Patches above [`CACHE_MAX_ELEMENTS`] (256 × 256) are not cached. The
+//! influence coefficients are kept apart, per grid and body, for the last
+//! [`CACHE_ENTRIES`] grids: a patch whose gap or load changes on the same
+//! grid (a curving contact on the profiles keeps its grid) only solves its
+//! normal problem again. They depend on the grid and G, ν alone, so
+//! sharing them cannot change a result.
 //! [`Exact::cache_statistics`] counts hits and misses.
 //!
 //! **Warm start.** With [`Exact::warm_start`] (off by default) each rolling
@@ -358,7 +363,7 @@ impl Exact {
             ContactPatch::Gap(p) => (p.grid, p.gap.clone(), p.normal_load, p.shear_modulus, p.poisson_ratio),
         };
         let body = HalfSpace::new(g, nu)?;
-        let influence = Influence::new(&grid, &body);
+        let influence = self.cache.influence(&grid, &body);
         let normal = solve_normal(&influence, &gap, NormalTarget::Load(n), &self.normal)?;
         Ok(Prepared {
             grid,
@@ -491,7 +496,7 @@ pub const CACHE_MAX_ELEMENTS: usize = 256 * 256;
 /// before the creepage enters.
 struct Prepared {
     grid: Grid,
-    influence: Influence,
+    influence: Arc<Influence>,
     normal: NormalSolution,
 }
 
@@ -531,6 +536,11 @@ struct CacheInner {
     /// the last traction (tx, ty) solved on each of the last
     /// [`CACHE_ENTRIES`] grids, most recently used last ([`Exact::warm_start`])
     warm: Vec<(GridKey, WarmTraction)>,
+    /// the influence coefficients of the last [`CACHE_ENTRIES`] grids and
+    /// bodies (G, ν bits), most recently used last: a patch whose gap or
+    /// load changes on the same grid (a curving contact's kept grid) does
+    /// not rebuild them
+    influences: Vec<((GridKey, [u64; 2]), Arc<Influence>)>,
 }
 
 /// A traction field (tx, ty) \[Pa\] kept for a warm start.
@@ -568,6 +578,30 @@ impl std::fmt::Debug for PatchCache {
 impl PatchCache {
     fn lock(&self) -> std::sync::MutexGuard<'_, CacheInner> {
         self.0.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
+
+    /// The influence coefficients of `grid` for `body`, built once for the
+    /// last [`CACHE_ENTRIES`] grids (module docs, "Cache"); grids above
+    /// [`CACHE_MAX_ELEMENTS`] are built afresh every time.
+    fn influence(&self, grid: &Grid, body: &HalfSpace) -> Arc<Influence> {
+        if grid.len() > CACHE_MAX_ELEMENTS {
+            return Arc::new(Influence::new(grid, body));
+        }
+        let key = (
+            GridKey::of(grid),
+            [body.shear_modulus.to_bits(), body.poisson_ratio.to_bits()],
+        );
+        if let Some((_, i)) = self.lock().influences.iter().find(|(k, _)| *k == key) {
+            return Arc::clone(i);
+        }
+        let influence = Arc::new(Influence::new(grid, body));
+        let mut inner = self.lock();
+        inner.influences.retain(|(k, _)| *k != key);
+        inner.influences.push((key, Arc::clone(&influence)));
+        while inner.influences.len() > CACHE_ENTRIES {
+            inner.influences.remove(0);
+        }
+        influence
     }
 
     /// The traction last solved on grid `key`, if any.

@@ -4,7 +4,7 @@
 //! to exist: flange and worn-profile contact is non-Hertzian, its §1.1),
 //! from `examples/mbench_curving_profiles.toml` and the same case with
 //! `contact_patch = "hertz"`. The numbers and the reasons for the
-//! differences: docs/curving.md §10.
+//! differences: docs/curving.md §11.
 
 use crate::case::CaseFile;
 use crate::commands::curve::{self, PointOut};
@@ -65,7 +65,7 @@ fn curve_of(points: &[PointOut], q: &dyn Fn(&PointOut) -> f64) -> Vec<(f64, f64)
 /// The report section.
 pub fn section(runs: &PatchRuns, report: &mut Report, files: &mut Outputs) -> Result<()> {
     report.heading("Beyond the thesis: steady curving on the real (non-Hertzian) contact patches");
-    report.para("The thesis' motivation (§1.1, §1.3): in curving the contact moves toward the flange, and on worn profiles the curvatures vary across the patch, so a Hertz ellipse from the curvatures at the contact point misrepresents the patch. Here the same free wheelset (S1002 on UIC60, axle load 137.8 kN, μ = 0.3, V = 20 m/s, no cant, radius 3000 → 150 m) is solved twice with Kalker's exact theory (32 × 32 elements per patch): on the Hertz ellipse of each contact (\"hertz\") and on the undeformed gap of the two profiles at the current shift, one contact region per contact (\"profiles\"; docs/curving.md §10). Case file: examples/mbench_curving_profiles.toml.");
+    report.para("The thesis' motivation (§1.1, §1.3): in curving the contact moves toward the flange, and on worn profiles the curvatures vary across the patch, so a Hertz ellipse from the curvatures at the contact point misrepresents the patch. Here the same free wheelset (S1002 on UIC60, axle load 137.8 kN, μ = 0.3, V = 20 m/s, no cant, radius 3000 → 150 m) is solved twice with Kalker's exact theory (32 × 32 elements per patch): on the Hertz ellipse of each contact (\"hertz\") and on the undeformed gap of the two profiles at the current shift, one contact region per contact (\"profiles\"; docs/curving.md §11). Case file: examples/mbench_curving_profiles.toml.");
     let x_mm = |p: &PointOut| p.x.unwrap_or(f64::NAN) * 1e3;
     let yaw = |p: &PointOut| p.yaw.unwrap_or(f64::NAN) * 1e3;
     let fy = |w: Side| move |p: &PointOut| wheel_sum(p, w, |c| c.fy) * 1e-3;
