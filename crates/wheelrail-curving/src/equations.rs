@@ -188,6 +188,7 @@ fn contact(
         patch: problem.patches.name(),
         area: 0.0,
         p_max: 0.0,
+        cut_contact: false,
         wear_number: 0.0,
     };
     if !(n.is_finite()) {
@@ -203,10 +204,8 @@ fn contact(
         let f = patches.forces(key, p, shift, roll, n, problem.model, problem.friction, creepage)?;
         // a model on a non-Hertzian patch gives its own Mz (the exact theory)
         let Some(mz) = f.forces.mz else {
-            return Err(CurvingError::InvalidInput {
-                field: "contact_patch",
-                value: 0.0,
-                reason: "the creep model gives no spin moment on a profile patch",
+            return Err(CurvingError::NoSpinMoment {
+                model: problem.model.name(),
             });
         };
         out.fx = f.forces.fx;
@@ -216,6 +215,7 @@ fn contact(
         out.mz_source = SpinMomentSource::Model;
         out.area = f.area;
         out.p_max = f.p_max;
+        out.cut_contact = f.cut_contact;
         out.wear_number = (f.forces.fx * xi).abs() + (f.forces.fy * eta).abs() + (mz * phi).abs();
         return Ok(out);
     }

@@ -138,7 +138,7 @@ pub enum CurvingError {
     /// equations (`contact_patch = "profiles"`).
     #[error(
         "no contact region of the {side} wheel's profile gap at shift {shift:.6e} m holds the contact point at \
-         y_wheel = {y_wheel:.6e} m"
+         y_wheel = {y_wheel:.6e} m (contact_patch = \"profiles\"; \"hertz\" takes the Hertz ellipse)"
     )]
     NoPatch {
         /// the wheel
@@ -152,7 +152,8 @@ pub enum CurvingError {
     /// after the area was found again (`contact_patch = "profiles"`).
     #[error(
         "the {side} contact's patch at shift {shift:.6e} m under N = {normal_force:.6e} N reaches the edge of its \
-         potential contact area after a refit"
+         potential contact area after a refit (contact_patch = \"profiles\": the gap surface ends at its sampling \
+         half-width, 20 mm, or the grid cannot hold the patch)"
     )]
     PatchTooSmall {
         /// the wheel
@@ -161,6 +162,12 @@ pub enum CurvingError {
         shift: f64,
         /// the normal force \[N\]
         normal_force: f64,
+    },
+    /// The creep model gave no spin moment on a profile patch.
+    #[error("the creep model \"{model}\" gives no spin moment on a profile patch (contact_patch = \"profiles\" needs model = \"exact\")")]
+    NoSpinMoment {
+        /// the model's name
+        model: &'static str,
     },
     /// The wheel/rail contact problem on a profile patch failed.
     #[error("contact problem: {0}")]

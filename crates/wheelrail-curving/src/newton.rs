@@ -170,9 +170,12 @@ pub fn newton(
                 iterations: it,
             });
         };
+        // a step shortened by a cap or a bound is progress toward it, never stagnation
+        let mut damped = false;
         if let Some((i, max)) = yaw {
             // damped step of the yaw
             if dz[i].abs() > max {
+                damped = true;
                 let s = max / dz[i].abs();
                 dz.iter_mut().for_each(|d| *d *= s);
             }
@@ -180,6 +183,7 @@ pub fn newton(
         if let Some(b) = bounds {
             // damped step of z[0]
             if dz[0].abs() > b.max_step {
+                damped = true;
                 let s = b.max_step / dz[0].abs();
                 dz.iter_mut().for_each(|d| *d *= s);
             }
@@ -200,6 +204,7 @@ pub fn newton(
             // shorten the step so that z[0] lands on the bound; the other
             // unknowns take the full step (the constrained Newton step)
             let target = (z[0] + dz[0]).clamp(b.lo, b.hi);
+            damped |= target != z[0] + dz[0];
             dz[0] = target - z[0];
         }
         let n0 = norm2(&fz);
@@ -209,13 +214,12 @@ pub fn newton(
         // model's range far from the solution) counts as an infinite
         // residual: the step is shortened
         let mut ft = f(&trial);
+        let no_descent = |ft: &Result<[f64; 5], CurvingError>, t: f64| match ft {
+            Ok(v) => options.line_search && norm2(v) > (1.0 - 1e-4 * t) * n0,
+            Err(_) => true,
+        };
         let mut k = 0;
-        while k < 30
-            && match &ft {
-                Ok(v) => options.line_search && norm2(v) > (1.0 - 1e-4 * t) * n0,
-                Err(_) => true,
-            }
-        {
+        while k < 30 && no_descent(&ft, t) {
             t *= 0.5;
             trial = step(&z, &dz, t);
             ft = f(&trial);
@@ -223,7 +227,7 @@ pub fn newton(
         }
         // a line search that exhausted its halvings found no descent: twice
         // in a row, and Newton has stalled
-        exhausted = if k == 30 { exhausted + 1 } else { 0 };
+        exhausted = if no_descent(&ft, t) { exhausted + 1 } else { 0 };
         if exhausted >= 2 {
             return Ok(Outcome::Stalled {
                 z,
@@ -248,7 +252,7 @@ pub fn newton(
         if norm < (1.0 - STAGNATION_DECREASE) * best {
             best = norm;
             stagnant = 0;
-        } else {
+        } else if !damped {
             stagnant += 1;
         }
         if moved < options.step_tolerance && max_abs(&fz) < options.residual_tolerance {

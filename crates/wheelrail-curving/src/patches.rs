@@ -57,14 +57,14 @@
 
 use crate::error::CurvingError;
 use crate::geometry::PointGeometry;
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 use wheelrail_contact::creep::{ContactPatch, CreepForces, CreepInput, CreepModel, Creepage, TractionField};
 use wheelrail_contact::exact::model::GapPatch;
 use wheelrail_contact::exact::{ExactError, Grid, NormalTarget};
 use wheelrail_contact::problem::{solve_patch, GapShape, ProblemOptions};
 use wheelrail_contact::CreepError;
 use wheelrail_core::MaterialPair;
-use wheelrail_geometry::{gap_surfaces_for_row, ContactSolver, GapOptions, GapSurface, Side};
+use wheelrail_geometry::{gap_surfaces_for_row, ContactSolver, GapOptions, GapSurface, Side, SurfaceEnd};
 
 /// The smallest fraction of the grid, in x and in y, that the contact may
 /// fill before the grid is refitted [-].
@@ -79,7 +79,12 @@ const SPLIT_ALL: f64 = 1e-9;
 /// below this are the ones that touch \[m\] (1 nm; the jump's two points
 /// have equal gaps to 1e-12 m, `geometry::TWO_POINT_GAP`; a loaded contact
 /// approaches by 1e-5 m or more).
-const TOUCHING_GAP: f64 = 1e-9;
+pub const TOUCHING_GAP: f64 = 1e-9;
+
+/// The contact angle of the equations' point and of the region's reference
+/// point agree to this \[rad\] (0.5°; the curving geometry matches the
+/// contact search to 0.0125°, docs/curving.md §8).
+pub const MATCH_ANGLE: f64 = 0.5 * std::f64::consts::PI / 180.0;
 
 /// Remembered gap-surface sets (shift, wheel, split): a Newton iteration
 /// evaluates at two shifts (the iterate and its x column), both wheels.
@@ -109,9 +114,12 @@ pub struct ProfilePatch {
     pub patch: GapPatch,
     /// contact angle of the surface's reference point (wheelset frame) \[rad\]
     pub angle: f64,
-    /// the grid's low and high lateral edges lie at the ends of the gap
-    /// surface (contact may reach them: the gap itself ends there)
+    /// the grid's low and high lateral edges lie at ends of the gap surface
+    /// where contact may reach them (the gap itself ends there: a fold, the
+    /// profile's end, `max_gap`, or the cut toward the next region)
     pub free_y: (bool, bool),
+    /// ... and those edges are the cut toward the next contact region
+    pub cut_y: (bool, bool),
 }
 
 /// The profiles and options from which every contact's patch is built
@@ -124,12 +132,15 @@ pub struct ProfilePatches {
     state: Mutex<State>,
 }
 
+/// A gap-surface set: (shift bits, wheel, split).
+type SurfaceKey = (u64, Side, bool);
+
 #[derive(Default)]
 struct State {
     /// the kept grid extent of each contact, `[x_min, x_max, y_min, y_max]` \[m\]
     extents: Vec<(ContactKey, [f64; 4])>,
     /// the last gap-surface sets: (shift bits, side, split) → surfaces
-    surfaces: Vec<((u64, Side, bool), std::sync::Arc<Vec<GapSurface>>)>,
+    surfaces: Vec<(SurfaceKey, Arc<Vec<GapSurface>>)>,
     /// grids found by the extent rule (a count, for the benchmarks)
     refits: usize,
 }
@@ -188,10 +199,10 @@ impl ProfilePatches {
         roll: f64,
         side: Side,
         split: bool,
-    ) -> Result<std::sync::Arc<Vec<GapSurface>>, CurvingError> {
+    ) -> Result<Arc<Vec<GapSurface>>, CurvingError> {
         let key = (shift.to_bits(), side, split);
         if let Some((_, s)) = self.lock().surfaces.iter().find(|(k, _)| *k == key) {
-            return Ok(std::sync::Arc::clone(s));
+            return Ok(Arc::clone(s));
         }
         let mut row = self.solver.solve_from(shift, roll)?;
         if split {
@@ -211,9 +222,9 @@ impl ProfilePatches {
         } else {
             self.gap.clone()
         };
-        let surfaces = std::sync::Arc::new(gap_surfaces_for_row(&self.solver, &row, side, &options)?);
+        let surfaces = Arc::new(gap_surfaces_for_row(&self.solver, &row, side, &options)?);
         let mut state = self.lock();
-        state.surfaces.push((key, std::sync::Arc::clone(&surfaces)));
+        state.surfaces.push((key, Arc::clone(&surfaces)));
         while state.surfaces.len() > SURFACE_SETS {
             state.surfaces.remove(0);
         }
@@ -242,8 +253,13 @@ impl ProfilePatches {
                 shift,
                 y_wheel: point.y_wheel,
             })?;
-        // the contact point must lie in the region found (within 2 mm on the wheel)
-        if (reference_y_wheel(surface) - point.y_wheel).abs() > 2e-3 {
+        // the region found must be the contact point's: its reference point
+        // within 2 mm on the wheel and at the same contact angle (the
+        // geometry matches the search to 0.0125°; distinct contact points of
+        // a wheel differ by more than MATCH_ANGLE)
+        if (reference_y_wheel(surface) - point.y_wheel).abs() > 2e-3
+            || (surface.angle - point.delta).abs() > MATCH_ANGLE
+        {
             return Err(CurvingError::NoPatch {
                 side: key.side,
                 shift,
@@ -251,11 +267,12 @@ impl ProfilePatches {
             });
         }
         let shape = GapShape::Surface(Box::new(surface.clone()));
-        let (s_lo, s_hi) = (surface.s[0], surface.s[surface.s.len() - 1]);
-        let (y_lo, y_hi) = if key.side.sign() > 0.0 {
-            (s_lo, s_hi)
+        let (y_lo, y_hi) = shape.y_limits().expect("a gap surface has lateral limits");
+        // the surface's ends at the low and high patch y
+        let (end_lo, end_hi) = if key.side.sign() > 0.0 {
+            (surface.ends[0], surface.ends[1])
         } else {
-            (-s_hi, -s_lo)
+            (surface.ends[1], surface.ends[0])
         };
         let kept = self.lock().extents.iter().find(|(k, _)| *k == key).map(|e| e.1);
         let grid = match kept {
@@ -296,10 +313,15 @@ impl ProfilePatches {
         };
         let gap = shape.sample(&grid);
         let tol = 1e-9 * (grid.dy * grid.ny as f64);
-        let free_y = (
+        let at = (
             (grid.y_min - y_lo).abs() <= tol,
             (grid.y_min + grid.ny as f64 * grid.dy - y_hi).abs() <= tol,
         );
+        // the half-width of the sampling is no end of the gap
+        let free = |e: SurfaceEnd| !matches!(e, SurfaceEnd::HalfWidth);
+        let cut = |e: SurfaceEnd| matches!(e, SurfaceEnd::Cut { .. });
+        let free_y = (at.0 && free(end_lo), at.1 && free(end_hi));
+        let cut_y = (at.0 && cut(end_lo), at.1 && cut(end_hi));
         Ok(ProfilePatch {
             patch: GapPatch {
                 grid,
@@ -310,6 +332,7 @@ impl ProfilePatches {
             },
             angle: surface.angle,
             free_y,
+            cut_y,
         })
     }
 }
@@ -333,8 +356,10 @@ pub struct PatchForces {
     pub area: f64,
     /// largest pressure \[Pa\]
     pub p_max: f64,
-    /// the reference point's contact angle (wheelset frame) \[rad\]
-    pub angle: f64,
+    /// the contact reaches the cut toward the next contact region of the
+    /// wheel: the two regions would join into one conformal patch, which
+    /// one plane per region cuts off there (docs/contact.md §10)
+    pub cut_contact: bool,
 }
 
 impl ProfilePatches {
@@ -368,35 +393,34 @@ impl ProfilePatches {
             };
             let outcome = solution.and_then(|s| {
                 let field = s.traction.as_ref()?;
-                let fit = fit(&p.patch.grid, field, p.free_y);
-                Some((s, fit))
+                let fit = fit(&p.patch.grid, field, p.free_y, p.cut_y);
+                Some((s.forces, fit))
             });
+            let done = |forces, f: &Fit| PatchForces {
+                forces,
+                area: f.area,
+                p_max: f.p_max,
+                cut_contact: f.at_cut,
+            };
             match outcome {
-                Some((s, Fit::Good { area, p_max })) => {
-                    return Ok(PatchForces {
-                        forces: s.forces,
-                        area,
-                        p_max,
-                        angle: p.angle,
-                    })
+                Some((forces, f)) if f.kind == FitKind::Good || (refitted && f.kind == FitKind::Underfilled) => {
+                    return Ok(done(forces, &f))
                 }
-                Some((_, Fit::Edge)) | None if !refitted => {}
-                Some((s, Fit::Underfilled { area, p_max })) if refitted => {
-                    return Ok(PatchForces {
-                        forces: s.forces,
-                        area,
-                        p_max,
-                        angle: p.angle,
-                    })
-                }
-                Some((_, Fit::Underfilled { .. })) => {}
-                Some((_, Fit::Edge)) | None => {
+                Some((_, f)) if refitted && f.kind == FitKind::Edge => {
                     return Err(CurvingError::PatchTooSmall {
                         side: key.side,
                         shift,
                         normal_force: n,
                     })
                 }
+                None if refitted => {
+                    return Err(CurvingError::PatchTooSmall {
+                        side: key.side,
+                        shift,
+                        normal_force: n,
+                    })
+                }
+                _ => {}
             }
             self.forget(key);
             refitted = true;
@@ -405,18 +429,29 @@ impl ProfilePatches {
 }
 
 /// How the contact sits on its grid.
-enum Fit {
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum FitKind {
     /// inside, filling at least [`MIN_FILL`] in x and y
-    Good { area: f64, p_max: f64 },
+    Good,
     /// filling less than [`MIN_FILL`] in x or y
-    Underfilled { area: f64, p_max: f64 },
-    /// on an edge that is not the end of the gap surface
+    Underfilled,
+    /// on an edge that is not an end of the gap surface
     Edge,
 }
 
+/// The fit, area \[m²\] and largest pressure \[Pa\] of the contact on its grid.
+struct Fit {
+    kind: FitKind,
+    area: f64,
+    p_max: f64,
+    /// the contact reaches a lateral edge that is the cut toward the next region
+    at_cut: bool,
+}
+
 /// The fit of the contact (the cells of `field`) on `grid`; `free_y`:
-/// the low and high lateral edges lie at the ends of the gap surface.
-fn fit(grid: &Grid, field: &TractionField, free_y: (bool, bool)) -> Fit {
+/// the low and high lateral edges lie at ends of the gap surface that
+/// contact may reach; `cut_y`: they are cuts toward the next region.
+fn fit(grid: &Grid, field: &TractionField, free_y: (bool, bool), cut_y: (bool, bool)) -> Fit {
     let (mut i_lo, mut i_hi, mut j_lo, mut j_hi) = (usize::MAX, 0, usize::MAX, 0);
     let (mut area, mut p_max) = (0.0, 0.0_f64);
     let index = |v: f64, min: f64, d: f64, n: usize| (((v - min) / d).floor().max(0.0) as usize).min(n - 1);
@@ -435,19 +470,26 @@ fn fit(grid: &Grid, field: &TractionField, free_y: (bool, bool)) -> Fit {
             p_max = p_max.max(c.pressure);
         }
     }
+    let fit = |kind, at_cut| Fit {
+        kind,
+        area,
+        p_max,
+        at_cut,
+    };
     if i_lo == usize::MAX {
-        return Fit::Underfilled { area, p_max };
+        return fit(FitKind::Underfilled, false);
     }
-    let on_edge = i_lo == 0 || i_hi + 1 == grid.nx || (j_lo == 0 && !free_y.0) || (j_hi + 1 == grid.ny && !free_y.1);
-    if on_edge {
-        return Fit::Edge;
+    let (at_lo, at_hi) = (j_lo == 0, j_hi + 1 == grid.ny);
+    let at_cut = (at_lo && cut_y.0) || (at_hi && cut_y.1);
+    if i_lo == 0 || i_hi + 1 == grid.nx || (at_lo && !free_y.0) || (at_hi && !free_y.1) {
+        return fit(FitKind::Edge, at_cut);
     }
     let fx = (i_hi - i_lo + 1) as f64 / grid.nx as f64;
-    // a lateral end of the surface bounds the contact: no refit for y there
+    // an end of the surface bounds the contact laterally: no refit for y there
     let fy = (j_hi - j_lo + 1) as f64 / grid.ny as f64;
     if fx < MIN_FILL || (fy < MIN_FILL && !(free_y.0 || free_y.1)) {
-        Fit::Underfilled { area, p_max }
+        fit(FitKind::Underfilled, at_cut)
     } else {
-        Fit::Good { area, p_max }
+        fit(FitKind::Good, at_cut)
     }
 }

@@ -115,6 +115,10 @@ pub struct ContactResult {
     /// largest contact pressure \[Pa\]: 3N/(2π a b) for a Hertz ellipse, the
     /// largest element pressure on a profile patch; 0 unloaded
     pub p_max: f64,
+    /// on a profile patch, the contact reaches the cut toward the next
+    /// contact region of the wheel (cut off there: the regions would join
+    /// into one conformal patch; docs/curving.md §11)
+    pub cut_contact: bool,
     /// Tγ \[N\]: wear number, the frictional power over V,
     /// `|Fx ξ| + |Fy η| + |Mz φ|` (ξ, η [-], φ \[1/m\]; the last term with
     /// `mz_used`, so it includes the spin work whenever a spin moment is

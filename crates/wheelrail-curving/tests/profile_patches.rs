@@ -103,3 +103,78 @@ fn profile_patches_equal_hertz_on_a_hertzian_pair() {
         assert!(p.residual_max < 1e-9, "residual {}", p.residual_max);
     }
 }
+
+/// # profile_patches_mirror_left_right_curve
+///
+/// Source: symmetry. S1002/UIC60 is symmetric about the track's x–z plane,
+/// so a left-hand curve mirrors a right-hand one on the real contact
+/// patches too: x → −x, θ → −θ, the left wheel's contact ↔ the right
+/// wheel's with (Fx, Fy, Mz) → (Fx, −Fy, −Mz), same N, area and p_max.
+/// This checks the lateral orientation of the (asymmetric) gap surfaces in
+/// the patch frame, y = σ s (docs/geometry.md).
+/// Parameters: W = 137.8 kN, μ = 0.3, V = 20 m/s, no cant, exact theory on
+/// 16 × 16 elements; R = 600 m (single point) and 300 m (two-point at a
+/// tread jump). Tolerance 1e-6 of W (forces) and of 1 mm (x): the two
+/// curves solve mirror-image discrete problems, equal up to round-off and
+/// the solvers' tolerances.
+#[test]
+fn profile_patches_mirror_left_right_curve() {
+    let (_, geometry) = common::mbench();
+    let model = Exact {
+        warm_start: true,
+        normal: NormalOptions {
+            allow_edge_contact: true,
+            ..NormalOptions::default()
+        },
+        ..Exact::new(16, 16).unwrap()
+    };
+    let options = ProblemOptions {
+        nx: 16,
+        ny: 16,
+        ..ProblemOptions::default()
+    };
+    let w = 137.8e3;
+    let mut regimes = Vec::new();
+    for radius in [600.0, 300.0] {
+        let mut out = Vec::new();
+        for direction in [CurveDirection::Right, CurveDirection::Left] {
+            // patches of their own per direction: no grid kept from the other
+            let patches = ProfilePatches::new(common::mbench_solver(), GapOptions::default(), options, common::steel());
+            let problem = CurvingProblem {
+                load: WheelsetLoad::new(w),
+                patches: PatchSource::Profiles(&patches),
+                ..common::problem(geometry, &model)
+            };
+            let op = Operating {
+                direction,
+                ..common::op(radius)
+            };
+            out.push(solve(&problem, &op, None).unwrap());
+        }
+        let (r, l) = (&out[0], &out[1]);
+        regimes.push(r.regime.name());
+        assert_eq!(r.regime.name(), l.regime.name());
+        assert!((l.x + r.x).abs() < 1e-6 * 1e-3, "x {} vs {}", l.x, r.x);
+        assert!((l.yaw + r.yaw).abs() < 1e-6 * 1e-3, "yaw {} vs {}", l.yaw, r.yaw);
+        for cr in &r.contacts {
+            let cl = l
+                .contacts
+                .iter()
+                .find(|c| c.wheel != cr.wheel && (c.y_wheel - cr.y_wheel).abs() < 1e-6)
+                .expect("mirrored contact");
+            let close = |a: f64, b: f64| (a - b).abs() < 1e-6 * w;
+            assert!(close(cl.n, cr.n), "N {} vs {}", cl.n, cr.n);
+            assert!(close(cl.fx, cr.fx), "Fx {} vs {}", cl.fx, cr.fx);
+            assert!(close(cl.fy, -cr.fy), "Fy {} vs {}", cl.fy, cr.fy);
+            assert!(close(cl.mz_used, -cr.mz_used), "Mz {} vs {}", cl.mz_used, cr.mz_used);
+            assert!(
+                (cl.area - cr.area).abs() < 1e-9 * cr.area,
+                "area {} vs {}",
+                cl.area,
+                cr.area
+            );
+            assert_eq!(cr.patch, "profiles");
+        }
+    }
+    assert_eq!(regimes, ["single_point", "two_point_tread"]);
+}

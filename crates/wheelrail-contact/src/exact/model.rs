@@ -540,8 +540,11 @@ struct CacheInner {
     /// bodies (G, ν bits), most recently used last: a patch whose gap or
     /// load changes on the same grid (a curving contact's kept grid) does
     /// not rebuild them
-    influences: Vec<((GridKey, [u64; 2]), Arc<Influence>)>,
+    influences: Vec<(InfluenceKey, Arc<Influence>)>,
 }
+
+/// A grid and the bits of the body's G and ν.
+type InfluenceKey = (GridKey, [u64; 2]);
 
 /// A traction field (tx, ty) \[Pa\] kept for a warm start.
 type WarmTraction = Arc<(Vec<f64>, Vec<f64>)>;

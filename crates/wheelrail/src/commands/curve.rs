@@ -212,6 +212,18 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
             p.reason.as_deref().unwrap_or("")
         );
     }
+    let cut: Vec<&PointOut> = points
+        .iter()
+        .filter(|p| p.converged && p.contacts.iter().any(|c| c.cut_contact))
+        .collect();
+    if let Some(first) = cut.first() {
+        eprintln!(
+            "warning: {}: at {} point(s) (the first at R = {} m) a contact patch reaches the cut toward the next contact region of its wheel: the two regions would join into one conformal patch, which one plane per region cuts off there (\"cut_contact\": true in the JSON; docs/curving.md §11)",
+            file.path.display(),
+            cut.len(),
+            first.radius.map(|r| format!("{r:.3}")).unwrap_or_else(|| "inf".into()),
+        );
+    }
     let files = outputs(&case, &prepared, &points)?;
     let dir = common.out_dir(&path.to_string_lossy());
     files.write_all(&dir)?;

@@ -595,6 +595,10 @@ mod tests {
             phi: 0.0,
             a: 0.005,
             b: 0.005,
+            patch: "hertz",
+            area: std::f64::consts::PI * 0.005 * 0.005,
+            p_max: 1.5 * n / (std::f64::consts::PI * 0.005 * 0.005),
+            cut_contact: false,
             wear_number: 0.0,
         }
     }

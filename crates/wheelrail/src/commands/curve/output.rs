@@ -43,6 +43,8 @@ pub struct ContactOut {
     pub area: f64,
     /// largest contact pressure \[Pa\]
     pub p_max: f64,
+    /// a profile patch reaches the cut toward the next contact region
+    pub cut_contact: bool,
     /// Tγ \[N\]: wear number `|Fx ξ| + |Fy η| + |Mz φ|` (Mz the one used
     /// in the equations)
     pub wear_number: f64,
@@ -148,6 +150,7 @@ pub fn point_out(op: &Operating, result: &Result<CurvingSolution, CurvingError>)
                         patch: c.patch,
                         area: c.area,
                         p_max: c.p_max,
+                        cut_contact: c.cut_contact,
                         wear_number: c.wear_number,
                     })
                     .collect(),
