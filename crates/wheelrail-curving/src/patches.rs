@@ -193,13 +193,7 @@ impl ProfilePatches {
 
     /// The gap surfaces of one wheel at `shift`, from the contact search
     /// started at `roll`; `split`: every contact point its own region.
-    fn surfaces(
-        &self,
-        shift: f64,
-        roll: f64,
-        side: Side,
-        split: bool,
-    ) -> Result<Arc<Vec<GapSurface>>, CurvingError> {
+    fn surfaces(&self, shift: f64, roll: f64, side: Side, split: bool) -> Result<Arc<Vec<GapSurface>>, CurvingError> {
         let key = (shift.to_bits(), side, split);
         if let Some((_, s)) = self.lock().surfaces.iter().find(|(k, _)| *k == key) {
             return Ok(Arc::clone(s));
