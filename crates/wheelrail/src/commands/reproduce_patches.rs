@@ -147,7 +147,33 @@ pub fn section(runs: &PatchRuns, report: &mut Report, files: &mut Outputs) -> Re
         ],
         &rows,
     );
-    report.para("Why they differ: on the S1002/UIC60 tread the gap near the contact point is far from the quadratic of its curvatures. Within a few millimetres of lateral shift the rigid contact point jumps between tread points (at 0.21 and 4.85 mm), and near the jumps the gap has two shallow minima; the Hertz ellipse of the one touching point sees only its local curvatures, while the real patch spreads over both (one region with two pressure lobes) and is wider across the track. A wider patch carries a larger spin moment (Mz grows with the fourth power of the patch size) and shifts the balance of the yaw moment, so the wheelset leaves the two-point regime at the tread jumps at other radii than on Hertz ellipses, and x differs by up to about 1 mm there. On the sharp curves, where the contact sits on the flange root with a nearly constant curvature, the two agree to a few per cent.");
+    // the numbers the text quotes, from the runs
+    let both: Vec<(&PointOut, &PointOut)> = runs
+        .hertz
+        .iter()
+        .zip(&runs.profiles)
+        .filter(|(h, p)| h.converged && p.converged)
+        .collect();
+    let dx_max = both.iter().map(|(h, p)| (x_mm(h) - x_mm(p)).abs()).fold(0.0, f64::max);
+    // the sharp end: the last third of the sweep, single point on both
+    let sharp: Vec<&(&PointOut, &PointOut)> = both
+        .iter()
+        .skip(2 * both.len() / 3)
+        .filter(|(h, p)| h.regime.as_deref() == Some("single_point") && p.regime.as_deref() == Some("single_point"))
+        .collect();
+    let worst = |q: &dyn Fn(&PointOut) -> f64| {
+        sharp
+            .iter()
+            .map(|(h, p)| ((q(p) - q(h)) / q(h)).abs() * 100.0)
+            .fold(0.0, f64::max)
+    };
+    let r_sharp = sharp.first().and_then(|(h, _)| h.radius).unwrap_or(f64::NAN);
+    report.para(&format!(
+        "Why they differ: on the S1002/UIC60 tread the gap near the contact point is far from the quadratic of its curvatures. Within a few millimetres of lateral shift the rigid contact point jumps between tread points (at 0.21 and 4.85 mm), and near the jumps the gap has two shallow minima; the Hertz ellipse of the one touching point sees only its local curvatures, while the real patch spreads over both (one region with two pressure lobes) and is wider across the track. A wider patch carries a larger spin moment (Mz grows with the fourth power of the patch size) and shifts the balance of the yaw moment, so the wheelset leaves the two-point regime at the tread jumps at other radii than on Hertz ellipses: x differs by up to {dx_max:.2} mm. On the sharp curves (R ≤ {r_sharp:.0} m, single-point contact on both), where the contact sits on the flange root, the two agree to {:.1} % in x, {:.1} % in yaw and {:.1} % in the outer wheel's Fy.",
+        worst(&x_mm),
+        worst(&yaw),
+        worst(&fy(Side::Left)),
+    ));
     files.add("curving_hertz_points.csv", curve::points_csv(&runs.hertz)?);
     files.add("curving_profiles_points.csv", curve::points_csv(&runs.profiles)?);
     Ok(())
