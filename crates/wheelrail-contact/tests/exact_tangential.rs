@@ -490,6 +490,42 @@ fn tiny_creepage_does_not_underflow() {
     assert_eq!(tiny.n_slip(), 0);
 }
 
+/// subnormal_creepage_gives_finite_forces — ξ = 5e-324 and 1e-320 (issue #14).
+///
+/// Source: the homogeneity of the full-stick problem (as
+/// `tiny_creepage_does_not_underflow`): Fx/ξ is the same at every creepage
+/// small enough for full stick, here the ξ = 1e-9 value.
+/// Goal: Fx, Fy, Mz and every traction finite (before the fix 1/τ_scale
+/// overflowed for a subnormal τ_scale and the forces came out NaN); Fx < 0
+/// and ≤ 0 by sign; Fx/ξ within 1 % of the ξ = 1e-9 value where the
+/// subnormal Fx still carries enough digits (ξ = 1e-320: Fx ≈ 1e-314 N,
+/// about 9 significant bits are lost below 2.2e-308).
+/// Grid: 32 × 32.
+#[test]
+fn subnormal_creepage_gives_finite_forces() {
+    let c = case(8e-3, 4e-3, 82000.0, 82e9, 0.28, 32, 32);
+    let small = c.roll(0.3, Creepage::new(1e-9, 0.0, 0.0));
+    for xi in [5e-324, 1e-320] {
+        let t = c.roll(0.3, Creepage::new(xi, 0.0, 0.0));
+        assert!(
+            t.fx.is_finite() && t.fy.is_finite() && t.mz.is_finite(),
+            "ξ = {xi:e}: {} {} {}",
+            t.fx,
+            t.fy,
+            t.mz
+        );
+        assert!(
+            t.tx.iter().chain(&t.ty).all(|v| v.is_finite()),
+            "ξ = {xi:e}: a traction is not finite"
+        );
+        assert!(t.fx <= 0.0, "ξ = {xi:e}: Fx = {:e} opposes the slip", t.fx);
+        if xi == 1e-320 {
+            let ratio = (t.fx / xi) / (small.fx / 1e-9);
+            assert!((ratio - 1.0).abs() < 0.01, "ξ = {xi:e}: Fx/ξ ratio {ratio}");
+        }
+    }
+}
+
 /// options_are_validated — tolerance floor and spin offset.
 ///
 /// Source: the API contract (module docs of `exact::tangential`): the

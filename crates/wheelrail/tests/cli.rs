@@ -585,3 +585,65 @@ fn every_shipped_example_runs_with_its_command() {
     }
     assert!(n >= 5, "only {n} examples found");
 }
+
+/// non_finite_results_are_refused_or_finite (issue #14, first two items)
+///
+/// Source: the output contract (README: every number printed is finite;
+/// a failure names the input). `hertz` with `normal_load = 1e300` overflowed
+/// f22 = c⁴ G C33 to inf and printed it with exit 0: now exit 1 naming
+/// `[hertz] normal_load`, nothing written. A load of 1e9 N on the Example #1
+/// bodies gives p0 = 28.8 GPa = 0.36 G (Hertz's closed form scales p0 with
+/// N^(1/3): 104 ksi at 3500 lbf × (1e9 N / 15 569 N)^(1/3)): a warning
+/// naming the key. `contact` rolling with ξ = 5e-324 printed Fx = NaN
+/// (null in JSON): now finite and ≤ 0 (the force opposes the slip).
+#[test]
+fn non_finite_results_are_refused_or_finite() {
+    let d = tmp("non_finite");
+    std::fs::create_dir_all(&d).unwrap();
+    let base = std::fs::read_to_string(repo().join("examples/thesis_ex1_hertz.toml")).unwrap();
+    assert!(base.contains("normal_load = \"3500 lbf\""));
+    let huge = d.join("huge.toml");
+    std::fs::write(&huge, base.replace("normal_load = \"3500 lbf\"", "normal_load = 1e300")).unwrap();
+    let out = d.join("huge_out");
+    fails_with(
+        &["hertz", huge.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        &d,
+        &["[hertz] normal_load", "overflows"],
+    );
+    assert!(!out.exists(), "nothing is written on failure");
+    let large = d.join("large.toml");
+    std::fs::write(
+        &large,
+        base.replace("normal_load = \"3500 lbf\"", "normal_load = \"1e9 N\""),
+    )
+    .unwrap();
+    let o = run(&[
+        "hertz",
+        large.to_str().unwrap(),
+        "--out",
+        d.join("large_out").to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("warning") && err.contains("[hertz] normal_load") && err.contains("small-strain"),
+        "{err}"
+    );
+    // the exact theory with a subnormal creepage
+    let exact = std::fs::read_to_string(repo().join("examples/thesis_ex1_exact.toml")).unwrap();
+    assert!(exact.contains("\nxi = 0.001\n"));
+    let tiny = d.join("tiny.toml");
+    std::fs::write(&tiny, exact.replace("\nxi = 0.001\n", "\nxi = 5e-324\n")).unwrap();
+    let v = json(&run(&[
+        "contact",
+        tiny.to_str().unwrap(),
+        "--json",
+        "--out",
+        d.join("tiny_out").to_str().unwrap(),
+    ]));
+    for key in ["fx", "fy", "mz", "n", "area", "p_max"] {
+        assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key} = {}", v[key]);
+    }
+    assert!(v["fx"].as_f64().unwrap() <= 0.0);
+    std::fs::remove_dir_all(&d).unwrap();
+}

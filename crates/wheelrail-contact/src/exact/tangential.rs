@@ -484,7 +484,15 @@ fn solve(
     // it for t/τ_scale, so that no square of a residual under- or overflows
     // (creepage 1e-300 and 1e+300 alike)
     let sigma = if scale > 0.0 && scale.is_finite() { scale } else { 1.0 };
-    solver.rescale(1.0 / sigma);
+    // 1/σ overflows for a subnormal σ (creepages near 5e-324): scale in two
+    // exact powers of two, so that every scaled quantity stays finite
+    if (1.0 / sigma).is_finite() {
+        solver.rescale(1.0 / sigma);
+    } else {
+        let pre = 2f64.powi(600);
+        solver.rescale(pre);
+        solver.rescale(1.0 / (sigma * pre));
+    }
     let (iterations, linear_iterations, residual) = solver.run(options, if scale > 0.0 { 1.0 } else { 0.0 })?;
     Ok(solver.into_solution(iterations, linear_iterations, residual, sigma))
 }

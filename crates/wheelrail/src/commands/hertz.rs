@@ -1,6 +1,7 @@
 //! `wheelrail hertz CASE.toml`: exact Hertz contact and Kalker's linear creep coefficients.
 
 use crate::case::CaseFile;
+use crate::commands::contact::PLAUSIBLE_PRESSURE_RATIO;
 use crate::output::{csv_string, say, Outputs};
 use crate::plot::{panel_svg, Panel, Series};
 use crate::CommonArgs;
@@ -151,10 +152,46 @@ pub fn pressure_panel(h: &HertzSolution) -> Panel {
     }
 }
 
+/// Every result is finite: a load far beyond any wheel's (1e300 N)
+/// overflows a, p0, the approach or the creep matrix (f22 ∝ c⁴); refused
+/// rather than printed as inf.
+fn finite(out: &HertzOut) -> Result<()> {
+    let (hertz, matrix) = (&out.hertz, &out.kalker.matrix);
+    let results = [
+        ("a", hertz.a),
+        ("b", hertz.b),
+        ("p0", hertz.p0),
+        ("approach", hertz.approach),
+        ("tau_max", hertz.tau_max),
+        ("tau_oct", hertz.tau_oct_max),
+        ("f11", matrix.f11),
+        ("f12", matrix.f12),
+        ("f22", matrix.f22.unwrap_or(0.0)),
+        ("f33", matrix.f33),
+    ];
+    if let Some((name, value)) = results.iter().find(|r| !r.1.is_finite()) {
+        anyhow::bail!(
+            "the normal load {:.4e} N makes {name} = {value} (the Hertz solution overflows); a wheel/rail load lies between about 1e3 and 1e6 N",
+            out.normal_load
+        );
+    }
+    Ok(())
+}
+
 pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     let case = CaseFile::load(path)?;
     let hertz_case = load_case(&case)?;
     let out = solve(&hertz_case).with_context(|| case.at("hertz", hertz_case.geometry_keys))?;
+    finite(&out).with_context(|| case.at("hertz", "normal_load"))?;
+    let g = out.kalker.g_modulus;
+    if out.hertz.p0 > PLAUSIBLE_PRESSURE_RATIO * g {
+        eprintln!(
+            "warning: {}: p0 = {:.4e} Pa is {:.3e} G (G = {g:.4e} Pa), above the {PLAUSIBLE_PRESSURE_RATIO} G of small-strain elastic contact (Hertz's theory): the load is implausible for these bodies",
+            case.at("hertz", "normal_load"),
+            out.hertz.p0,
+            out.hertz.p0 / g
+        );
+    }
     {
         let dir = common.out_dir(&path.to_string_lossy());
         let h = &out.hertz;
