@@ -4,6 +4,23 @@ use wheelrail_contact::problem::ProblemError;
 use wheelrail_contact::{CreepError, HertzError};
 use wheelrail_geometry::{GeometryError, Side};
 
+/// The unknowns of a regime as text, 4 significant digits, SI:
+/// `x, θ, N_L, N_R, β̇` (single point) or `θ, N_inner, N_outer, N_other, β̇`
+/// (two point), named by the regime's order ([`crate::Equations`]).
+fn unknowns(u: &[f64; 5]) -> String {
+    let v: Vec<String> = u.iter().map(|x| format!("{x:.4e}")).collect();
+    format!(
+        "[{}] (single point: x, θ, N_L, N_R, β̇; two-point: θ, N_inner, N_outer, N_other, β̇; SI)",
+        v.join(", ")
+    )
+}
+
+/// The five residuals as text, 4 significant digits.
+fn residual_list(r: &[f64; 5]) -> String {
+    let v: Vec<String> = r.iter().map(|x| format!("{x:.4e}")).collect();
+    format!("[{}]", v.join(", "))
+}
+
 /// Why a curving computation failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum CurvingError {
@@ -12,7 +29,9 @@ pub enum CurvingError {
     /// with the largest scaled residual.
     #[error(
         "Newton did not converge after {iterations} iterations: worst equation {worst_equation} \
-         (scaled residual {worst_residual:e}); last iterate {iterate:?}, residuals {residuals:?}"
+         (scaled residual {worst_residual:.4e}); last iterate {}, residuals {} (lateral, vertical: N; yaw, roll, spin: N·m)",
+        unknowns(iterate),
+        residual_list(residuals)
     )]
     NotConverged {
         /// the last iterate, in the unknowns of its regime ([`crate::Regime`]), SI
@@ -31,8 +50,9 @@ pub enum CurvingError {
     /// creep forces the equations have roots at any yaw, and such a root
     /// is not a steady state of the model.
     #[error(
-        "solution outside the model's validity: |{which}| = {value:e} > {limit:e} \
-         (iterate {iterate:?})"
+        "solution outside the model's validity: {which} = {value:.4e}, beyond ±{limit:.4e} \
+         (converged unknowns {})",
+        unknowns(iterate)
     )]
     OutOfValidity {
         /// the converged iterate, in the unknowns of its regime ([`crate::Regime`]), SI

@@ -38,6 +38,18 @@ pub struct CommonArgs {
 }
 
 impl CommonArgs {
+    /// The output folder of a profile: `--out`, or `out/<file name with its
+    /// extension>` (a rail `x.prr` and a wheel `x.prw` do not share a folder).
+    pub fn out_dir_with_extension(&self, input: &str) -> PathBuf {
+        self.out.clone().unwrap_or_else(|| {
+            let name = std::path::Path::new(input)
+                .file_name()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "wheelrail".into());
+            PathBuf::from("out").join(name)
+        })
+    }
+
     /// The output folder: `--out`, or `out/<stem of the input file>`.
     pub fn out_dir(&self, input: &str) -> PathBuf {
         self.out.clone().unwrap_or_else(|| {
@@ -93,7 +105,7 @@ enum Command {
         file: String,
         /// Smoothing length of the smoothing spline, e.g. "1 mm" (bare numbers are metres;
         /// 0 = interpolating; see docs/profiles.md)
-        #[arg(long, default_value = "0", value_parser = parse_length)]
+        #[arg(long, default_value = "0", value_parser = parse_length, allow_hyphen_values = true)]
         smoothing: f64,
         #[command(flatten)]
         common: CommonArgs,

@@ -647,3 +647,39 @@ fn non_finite_results_are_refused_or_finite() {
     assert!(v["fx"].as_f64().unwrap() <= 0.0);
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// profile_outputs_and_negative_smoothing (issue #14)
+///
+/// Source: the command-line contract (docs/case-files.md). `profile
+/// circ_r100.prr` and `profile circ_r100.prw` (a rail and a wheel of the
+/// same stem) wrote into the same `out/circ_r100/`, the second replacing
+/// the first: now `out/circ_r100.prr/` and `out/circ_r100.prw/`. And
+/// `--smoothing "-1 mm"` was refused by the argument parser as an unknown
+/// option: now the value reaches the check, which refuses a negative
+/// length by name.
+#[test]
+fn profile_outputs_and_negative_smoothing() {
+    let d = tmp("profile_folders");
+    std::fs::create_dir_all(&d).unwrap();
+    for f in ["circ_r100.prr", "circ_r100.prw"] {
+        let path = repo().join("data/profiles").join(f);
+        let o = bin()
+            .current_dir(&d)
+            .args(["profile", path.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    for f in ["circ_r100.prr", "circ_r100.prw"] {
+        let folder = d.join("out").join(f);
+        assert!(folder.is_dir(), "{} missing", folder.display());
+        assert!(std::fs::read_dir(&folder).unwrap().count() > 0);
+    }
+    let rail = repo().join("data/profiles/circ_r100.prr");
+    fails_with(
+        &["profile", rail.to_str().unwrap(), "--smoothing", "-1 mm"],
+        &d,
+        &["--smoothing", "≥ 0"],
+    );
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -655,3 +655,49 @@ fn curve_on_profile_patches() {
     );
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// failed_points_are_reported_readably (issue #14)
+///
+/// Source: the message contract (README: a failure names what failed;
+/// numbers with sensible precision). At R = 10 m (20 m/s, S1002/UIC60) no
+/// steady state lies within the small-angle model: the run exits 1; every
+/// line of stderr starts with "error:"; the out-of-range quantity is
+/// printed with its sign (before: "|yaw| = -3.555e-1", a negative absolute
+/// value) and no number carries more than 4 decimals of mantissa (before:
+/// unlabelled 17-digit iterate vectors).
+#[test]
+fn failed_points_are_reported_readably() {
+    let d = tmp("readable_failure");
+    let case = example_variant(
+        &d,
+        "mbench_curving.toml",
+        2,
+        &[
+            ("from = \"3000 m\"", "from = \"12 m\""),
+            ("to = \"97 m\"", "to = \"10 m\""),
+        ],
+    );
+    let o = run(&[
+        "curve",
+        case.to_str().unwrap(),
+        "--out",
+        d.join("out").to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    for line in err.lines().filter(|l| !l.trim().is_empty()) {
+        assert!(
+            line.starts_with("error:") || line.starts_with("warning:"),
+            "line without prefix: {line}"
+        );
+    }
+    assert!(!err.contains("| = -"), "a negative absolute value: {err}");
+    // no mantissa with more than 6 digits after the point (4 printed, plus
+    // speeds and radii printed to 4 and 3 decimals)
+    let long_mantissa = err
+        .split(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .any(|tok| tok.split_once('.').is_some_and(|(_, frac)| frac.len() > 6));
+    assert!(!long_mantissa, "{err}");
+    std::fs::remove_dir_all(&d).unwrap();
+}

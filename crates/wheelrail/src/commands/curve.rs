@@ -190,7 +190,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     if failed.len() == points.len() {
         for p in failed.iter().take(5) {
             eprintln!(
-                "V = {:.4} m/s, R = {} m: {}",
+                "error: the point V = {:.4} m/s, R = {} m did not converge: {}",
                 p.speed,
                 p.radius.map(|r| format!("{r:.3}")).unwrap_or_else(|| "inf".into()),
                 p.reason.as_deref().unwrap_or("")

@@ -72,7 +72,7 @@ pub fn run(spec: &str, smoothing: f64, common: &CommonArgs) -> Result<()> {
 
     let mut out = Outputs::default();
     {
-        let dir = common.out_dir(spec);
+        let dir = common.out_dir_with_extension(spec);
         let stem = Path::new(spec)
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
