@@ -714,3 +714,46 @@ fn error_numbers_are_short() {
     }
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// flange_onset_warning_agrees_with_the_geometry_table (issue #14)
+///
+/// Source: a second method — `wheelrail geometry` on the same pair
+/// (examples/mbench_s1002_uic60.toml: S1002/UIC60) reports x_f from its
+/// table's jumps bisected to 1 µm. The warning of `contact` at a shift
+/// beyond x_f gave the first 0.1 mm grid shift on the flange (6.300 mm
+/// against 6.252 mm); it now bisects too and must print the table's x_f to
+/// the 3 decimals (mm) it shows.
+#[test]
+fn flange_onset_warning_agrees_with_the_geometry_table() {
+    let (o, d) = run_out(
+        "onset_geometry",
+        &["geometry", "examples/mbench_s1002_uic60.toml", "--json"],
+    );
+    let x_f = json(&o)["x_f_left"].as_f64().unwrap();
+    std::fs::remove_dir_all(&d).ok();
+    let d = tmp("onset");
+    std::fs::create_dir_all(&d).unwrap();
+    let text = std::fs::read_to_string(repo().join("examples/mbench_exact.toml")).unwrap();
+    assert!(text.contains("shift = \"0 mm\""));
+    let profiles = repo().join("data/profiles");
+    let text = text
+        .replace("shift = \"0 mm\"", "shift = \"6.4 mm\"")
+        .replace("../data/profiles", profiles.to_str().unwrap());
+    let case = d.join("onset.toml");
+    std::fs::write(&case, text).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_wheelrail"))
+        .current_dir(&d)
+        .args([
+            "contact",
+            case.to_str().unwrap(),
+            "--out",
+            d.join("out").to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    let expected = format!("x_f ≈ {:.3} mm", x_f * 1e3);
+    assert!(err.contains(&expected), "'{expected}' not in: {err}");
+    std::fs::remove_dir_all(&d).unwrap();
+}
