@@ -683,3 +683,45 @@ fn profile_outputs_and_negative_smoothing() {
     );
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// geometry_warns_at_the_flange_tip (issue #14)
+///
+/// Source: the S1002 profile (data/profiles/MBench_S1002_v3.prw): its
+/// flange flank falls from 70° at the flange root to 0° on the rounded
+/// flange top, which a rigid wheelset shifted by 50 mm reaches (the table
+/// ran on to dz = 13.7 mm without a word). The warning names the key that
+/// extends the table on each side; the shipped ±12 mm table (contact angle
+/// 38.5° at 12 mm, on the flank) gives none.
+#[test]
+fn geometry_warns_at_the_flange_tip() {
+    let d = tmp("flange_tip");
+    std::fs::create_dir_all(&d).unwrap();
+    let text = std::fs::read_to_string(repo().join("examples/mbench_s1002_uic60.toml")).unwrap();
+    assert!(text.contains("shift_min = \"-12 mm\"") && text.contains("shift_max = \"12 mm\""));
+    let profiles = repo().join("data/profiles");
+    let wide = text
+        .replace("shift_min = \"-12 mm\"", "shift_min = \"-50 mm\"")
+        .replace("shift_max = \"12 mm\"", "shift_max = \"50 mm\"")
+        .replace("../data/profiles", profiles.to_str().unwrap());
+    let case = d.join("wide.toml");
+    std::fs::write(&case, wide).unwrap();
+    let o = run(&[
+        "geometry",
+        case.to_str().unwrap(),
+        "--out",
+        d.join("wide_out").to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    for key in ["[geometry] shift_max", "[geometry] shift_min"] {
+        assert!(
+            err.lines()
+                .any(|l| l.starts_with("warning:") && l.contains(key) && l.contains("flange tip")),
+            "no flange-tip warning naming {key}: {err}"
+        );
+    }
+    let o = run_out("flange_tip_default", &["geometry", "examples/mbench_s1002_uic60.toml"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!err.contains("flange tip"), "{err}");
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -8,7 +8,7 @@ use anyhow::{bail, Context, Result};
 use std::path::Path;
 use wheelrail_core::{Dimension, RawQuantity};
 use wheelrail_geometry::{
-    contact_table, ContactSolver, ContactTable, Fit, SearchOptions, Side, TableOptions, Track, Wheelset,
+    contact_table, ContactRow, ContactSolver, ContactTable, Fit, SearchOptions, Side, TableOptions, Track, Wheelset,
 };
 use wheelrail_profile::ProfileKind;
 
@@ -477,6 +477,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     let out = solve(&geometry).with_context(|| format!("{}: the contact-geometry table", case.path.display()))?;
     let table = &out.table;
     warn_conicity_amplitude(table);
+    warn_flange_tip(&case, table);
     {
         let dir = common.out_dir(&path.to_string_lossy());
         let mut files = Outputs::default();
@@ -493,6 +494,43 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
         print_text(&geometry, table, &out.fit);
     }
     Ok(())
+}
+
+/// A flange contact whose angle has fallen to this is on the rounded top of
+/// the flange, the flange tip \[rad\] (5°; S1002 on UIC60: 70° at x_f,
+/// 38.5° at 12 mm, 5° at 34 mm, 0° at the tip near 49 mm where the axle has
+/// risen 13.7 mm).
+const FLANGE_TIP_ANGLE: f64 = 5.0 * std::f64::consts::PI / 180.0;
+
+/// Warns when the table runs on to the flange tip toward either side:
+/// beyond x_f the wheel climbs its flange and its contact angle falls; at
+/// [`FLANGE_TIP_ANGLE`] the contact is on the flange tip, and the rows
+/// beyond are the rigid geometry of a derailed wheelset, not running states.
+fn warn_flange_tip(case: &CaseFile, t: &ContactTable) {
+    for (side, x_f, key) in [
+        (Side::Left, t.x_f_left, "shift_max"),
+        (Side::Right, t.x_f_right, "shift_min"),
+    ] {
+        let Some(x_f) = x_f else { continue };
+        // outward from x_f
+        let mut beyond: Vec<&ContactRow> = t
+            .rows
+            .iter()
+            .filter(|r| side.sign() * r.y >= x_f && !r.contacts(side).is_empty())
+            .collect();
+        beyond.sort_by(|a, b| (side.sign() * a.y).total_cmp(&(side.sign() * b.y)));
+        if let Some(r) = beyond.iter().find(|r| r.primary(side).delta <= FLANGE_TIP_ANGLE) {
+            eprintln!(
+                "warning: {}: from the shift {:.3} mm on, the {} wheel's contact is on its flange tip (contact angle {:.2}°, axle raised {:.2} mm; x_f = {:.3} mm): the wheelset derails there, and the rows from there on are the geometry of a derailed wheelset, not running states; end the table before the tip if it is meant for running",
+                case.at("geometry", key),
+                r.y * 1e3,
+                side_name(side),
+                r.primary(side).delta.to_degrees(),
+                r.dz * 1e3,
+                x_f * 1e3
+            );
+        }
+    }
 }
 
 fn mm(v: Option<f64>) -> String {
