@@ -11,6 +11,10 @@
 
 use crate::case::{choice, CaseFile};
 use anyhow::{anyhow, bail, Result};
+
+/// FASTSIM grids with fewer cells than this along an axis get a warning:
+/// its linear-regime forces are off by about 1/(2n²) (+2 % at 5 cells).
+pub const FASTSIM_WARN_CELLS: usize = 5;
 use serde::Deserialize;
 use wheelrail_contact::creep::fastsim::{FlexibilityWeighting, TractionBound};
 use wheelrail_contact::creep::{ExactSpec, Fastsim, FastsimGrid, ModelKind, ModelSpec, Polach, PolachFrictionDecay};
@@ -151,7 +155,8 @@ impl RawModels<'_> {
         }
     }
 
-    /// FASTSIM from `[<use>.fastsim]`.
+    /// FASTSIM from `[<use>.fastsim]`; fewer than [`FASTSIM_WARN_CELLS`]
+    /// cells along an axis get a warning.
     pub fn fastsim(&self, case: &CaseFile, use_: Use) -> Result<Fastsim> {
         let section = use_.sub(ModelKind::Fastsim);
         let fs = self.fastsim;
@@ -188,6 +193,14 @@ impl RawModels<'_> {
             )?;
         }
         validated(case, use_, ModelSpec::Fastsim(f))?;
+        for (key, n) in [("nx", f.grid.nx), ("ny", f.grid.ny)] {
+            if n < FASTSIM_WARN_CELLS {
+                eprintln!(
+                    "warning: {}: {n} FASTSIM cells: in the linear regime FASTSIM's forces are off by about 1/(2n²) in the cell count n (against Kalker's linear theory on the thesis' Example #1: +50 % at 1, +12.5 % at 2, +3.1 % at 4, +0.5 % at 10 cells); use {FASTSIM_WARN_CELLS} or more",
+                    case.at(&section, key)
+                );
+            }
+        }
         if use_ == Use::Curving {
             for (key, n) in [("nx", f.grid.nx), ("ny", f.grid.ny)] {
                 if !(2..=400).contains(&n) {

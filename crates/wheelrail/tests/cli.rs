@@ -725,3 +725,61 @@ fn geometry_warns_at_the_flange_tip() {
     assert!(!err.contains("flange tip"), "{err}");
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// coarse_grids_are_warned_about (issue #14)
+///
+/// Source: measured convergence of FASTSIM against Kalker's linear theory
+/// (a second method) on the thesis' Example #1 contact at ξ = 1e-5:
+/// Fx(FASTSIM)/Fx(linear) = 1.5000, 1.1250, 1.0312, 1.0139, 1.0050 at
+/// 1, 2, 4, 6, 10 cells per axis, i.e. 1 + 1/(2n²); a 1 × 1 grid was
+/// accepted without a word. And a contact table of 50 mm steps (one row
+/// per wheel flange, the S1002/UIC60 tread jumps 0.21 and 4.85 mm from the
+/// centre between rows) likewise. Both now warn, naming the key.
+#[test]
+fn coarse_grids_are_warned_about() {
+    let d = tmp("coarse");
+    std::fs::create_dir_all(&d).unwrap();
+    let creep = std::fs::read_to_string(repo().join("examples/thesis_ex1_creep.toml")).unwrap();
+    assert!(creep.contains("[creep.fastsim]\nnx = 50\nny = 50\n"));
+    let case = d.join("fastsim1.toml");
+    std::fs::write(
+        &case,
+        creep.replace(
+            "[creep.fastsim]\nnx = 50\nny = 50\n",
+            "[creep.fastsim]\nnx = 1\nny = 50\n",
+        ),
+    )
+    .unwrap();
+    let o = run(&["creep", case.to_str().unwrap(), "--out", d.join("c").to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("warning") && err.contains("[creep.fastsim] nx") && err.contains("+50 %"),
+        "{err}"
+    );
+    assert!(!err.contains("[creep.fastsim] ny"), "50 cells are not coarse: {err}");
+    let geometry = std::fs::read_to_string(repo().join("examples/mbench_s1002_uic60.toml")).unwrap();
+    assert!(geometry.contains("shift_step = \"0.1 mm\""));
+    let profiles = repo().join("data/profiles");
+    let case = d.join("step50.toml");
+    std::fs::write(
+        &case,
+        geometry
+            .replace("shift_step = \"0.1 mm\"", "shift_step = \"6 mm\"")
+            .replace("../data/profiles", profiles.to_str().unwrap()),
+    )
+    .unwrap();
+    let o = run(&[
+        "geometry",
+        case.to_str().unwrap(),
+        "--out",
+        d.join("g").to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("warning") && err.contains("[geometry] shift_step"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -223,6 +223,13 @@ pub fn load_case(case: &CaseFile) -> Result<GeometryCase> {
             table.y_min
         );
     }
+    if table.y_step > COARSE_STEP {
+        eprintln!(
+            "warning: {}: {:.3} mm between table rows: the contact-point jumps and the flange contact are found only where two neighbouring rows differ, and S1002/UIC60's first two jumps lie 0.21 mm from the centre and 4.6 mm apart; the default is 0.1 mm",
+            case.at("geometry", "shift_step"),
+            table.y_step * 1e3
+        );
+    }
     if (table.y_max - table.y_min) / table.y_step > 1e6 {
         bail!(
             "{}: more than a million shifts; choose a larger step",
@@ -495,6 +502,9 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     }
     Ok(())
 }
+
+/// Table steps above this get a warning \[m\] (0.5 mm; the default is 0.1 mm).
+const COARSE_STEP: f64 = 0.5e-3;
 
 /// A flange contact whose angle has fallen to this is on the rounded top of
 /// the flange, the flange tip \[rad\] (5°; S1002 on UIC60: 70° at x_f,
