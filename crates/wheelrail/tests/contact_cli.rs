@@ -757,3 +757,55 @@ fn flange_onset_warning_agrees_with_the_geometry_table() {
     assert!(err.contains(&expected), "'{expected}' not in: {err}");
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// coarse_or_truncated_gap_is_warned_about (issue #14)
+///
+/// Source: the gap sampling of docs/geometry.md (401 samples over ±20 mm,
+/// 0.1 mm) against the S1002/UIC60 centred patch (about 6 mm wide,
+/// `mbench_exact.toml`): with `samples = 3` the gap is known every 20 mm,
+/// less than one sample across the contact (p_max 4.1 GPa against 0.9 GPa),
+/// and with `half_width = "0.1 mm"` the gap ends 0.1 mm from the contact
+/// point (p_max 101 GPa, blamed on `normal_load` before). Each now warns
+/// naming its key, and the pressure is not blamed on the load; the shipped
+/// example warns about neither.
+#[test]
+fn coarse_or_truncated_gap_is_warned_about() {
+    let d = tmp("sampling");
+    std::fs::create_dir_all(&d).unwrap();
+    let text = std::fs::read_to_string(repo().join("examples/mbench_exact.toml")).unwrap();
+    assert!(text.contains("side = \"left\"\n"));
+    for (extra, key) in [
+        ("samples = 3", "[contact.profiles] samples"),
+        ("half_width = \"0.1 mm\"", "[contact.profiles] half_width"),
+        ("", ""),
+    ] {
+        let case = d.join("case.toml");
+        std::fs::write(
+            &case,
+            text.replace("side = \"left\"\n", &format!("side = \"left\"\n{extra}\n")),
+        )
+        .unwrap();
+        let o = Command::new(env!("CARGO_BIN_EXE_wheelrail"))
+            .current_dir(&d)
+            .args([
+                "contact",
+                case.to_str().unwrap(),
+                "--out",
+                d.join("out").to_str().unwrap(),
+            ])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(o.status.success(), "{extra}: {err}");
+        if key.is_empty() {
+            assert!(!err.contains("samples") && !err.contains("half_width"), "{err}");
+        } else {
+            assert!(err.contains("warning") && err.contains(key), "{extra}: {err}");
+            assert!(
+                !err.contains("[contact] normal_load"),
+                "{extra}: the load is blamed: {err}"
+            );
+        }
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -49,10 +49,10 @@ use std::path::Path;
 use wheelrail_contact::creep::{Creepage, MAX_CREEPAGE, MAX_SPIN_CREEPAGE};
 use wheelrail_contact::exact::tangential::{RigidShift, TangentialOptions};
 use wheelrail_contact::exact::{HalfSpace, NormalOptions};
-use wheelrail_contact::problem::{flange_onset_before, ProblemOptions, TangentialProblem};
+use wheelrail_contact::problem::{flange_onset_before, GapShape, ProblemOptions, TangentialProblem};
 use wheelrail_contact::{HertzGeometry, HertzSolution};
 use wheelrail_core::{Dimension, MaterialPair, RawQuantity};
-use wheelrail_geometry::{gap_surfaces_for_row, ContactSolver, GapOptions, GapSurface, Side};
+use wheelrail_geometry::{gap_surfaces_for_row, ContactSolver, GapOptions, GapSurface, Side, SurfaceEnd};
 
 /// `[contact]`: the gap, the load, the grid and the problem of one exact solve.
 #[derive(Debug, Default, Deserialize)]
@@ -751,9 +751,16 @@ fn warn_plausibility(file: &CaseFile, case: &ContactCase, results: &[PatchResult
             );
         }
     }
+    let mut sampling = false;
+    for r in results {
+        if let (GapShape::Surface(surface), Some(np)) = (&r.spec.region.shape, &r.normal) {
+            sampling |= warn_sampling(file, &r.spec.label, surface, np);
+        }
+    }
     let g = case.body.shear_modulus;
     let p_max = all.iter().map(|t| t.p_max).fold(0.0, f64::max);
-    if p_max > PLAUSIBLE_PRESSURE_RATIO * g {
+    // a pressure raised by a coarse or truncated gap is blamed on that, above
+    if p_max > PLAUSIBLE_PRESSURE_RATIO * g && !sampling {
         let at = match (&case.gap, case.load) {
             (GapKind::Hertz { .. }, _) => file.at("hertz", "normal_load"),
             (_, LoadSpec::Approach(_)) => file.at("contact", "approach"),
@@ -764,6 +771,64 @@ fn warn_plausibility(file: &CaseFile, case: &ContactCase, results: &[PatchResult
             p_max / g
         );
     }
+}
+
+/// Fewer gap samples than this across the contact's width get a warning.
+const MIN_SAMPLES_ACROSS: f64 = 10.0;
+
+/// Warnings for a `profiles` patch whose gap is sampled too coarsely for its
+/// contact (fewer than [`MIN_SAMPLES_ACROSS`] samples across it:
+/// `[contact.profiles] samples`), or truncated (the contact reaches a
+/// lateral end of the gap that is only the end of the sampling,
+/// `[contact.profiles] half_width`): both change the result without an error.
+/// Returns whether it warned.
+fn warn_sampling(file: &CaseFile, label: &str, s: &GapSurface, np: &NormalPatch) -> bool {
+    let g = &np.grid;
+    let rows: Vec<usize> = (0..g.ny)
+        .filter(|&j| (0..g.nx).any(|i| np.normal.pressure[g.index(i, j)] > 0.0))
+        .collect();
+    let (Some(&j_lo), Some(&j_hi)) = (rows.first(), rows.last()) else {
+        return false;
+    };
+    let mut warned = false;
+    let n = s.s.len();
+    let ds = if n > 1 {
+        (s.s[n - 1] - s.s[0]) / (n - 1) as f64
+    } else {
+        f64::INFINITY
+    };
+    let width = (j_hi - j_lo + 1) as f64 * g.dy;
+    if width / ds < MIN_SAMPLES_ACROSS {
+        eprintln!(
+            "warning: {}: the gap of {label} is sampled every {:.4} mm, only {:.1} samples across its {:.3} mm wide contact (at least {MIN_SAMPLES_ACROSS} needed for the pressure; the default is 401 samples over ±20 mm, 0.1 mm)",
+            file.at("contact.profiles", "samples"),
+            ds * 1e3,
+            width / ds,
+            width * 1e3
+        );
+        warned = true;
+    }
+    // the grid's lateral edges in patch y, and the surface's ends there
+    let (y_lo, y_hi) = (g.y_min, g.y_min + g.ny as f64 * g.dy);
+    let (s_lo, s_hi) = (s.patch_y(s.s[0]), s.patch_y(s.s[n - 1]));
+    let (end_at_lo, end_at_hi) = if s_lo <= s_hi {
+        ((s_lo, s.ends[0]), (s_hi, s.ends[1]))
+    } else {
+        ((s_hi, s.ends[1]), (s_lo, s.ends[0]))
+    };
+    let tol = 1e-9 * (y_hi - y_lo);
+    let at_lo = j_lo == 0 && (y_lo - end_at_lo.0).abs() <= tol && end_at_lo.1 == SurfaceEnd::HalfWidth;
+    let at_hi = j_hi + 1 == g.ny && (y_hi - end_at_hi.0).abs() <= tol && end_at_hi.1 == SurfaceEnd::HalfWidth;
+    if at_lo || at_hi {
+        let reach = if at_lo { end_at_lo.0 } else { end_at_hi.0 };
+        eprintln!(
+            "warning: {}: the contact of {label} reaches the end of the sampled gap ({:.3} mm from the contact point): the gap is cut off there and the pressure is too high; widen half_width (default 20 mm)",
+            file.at("contact.profiles", "half_width"),
+            reach.abs() * 1e3
+        );
+        warned = true;
+    }
+    warned
 }
 
 /// Deletes from `dir` the files a previous run of this command wrote
