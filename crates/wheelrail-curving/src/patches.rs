@@ -390,24 +390,17 @@ impl ProfilePatches {
                 let fit = fit(&p.patch.grid, field, p.free_y, p.cut_y);
                 Some((s.forces, fit))
             });
-            let done = |forces, f: &Fit| PatchForces {
-                forces,
-                area: f.area,
-                p_max: f.p_max,
-                cut_contact: f.at_cut,
-            };
             match outcome {
                 Some((forces, f)) if f.kind == FitKind::Good || (refitted && f.kind == FitKind::Underfilled) => {
-                    return Ok(done(forces, &f))
-                }
-                Some((_, f)) if refitted && f.kind == FitKind::Edge => {
-                    return Err(CurvingError::PatchTooSmall {
-                        side: key.side,
-                        shift,
-                        normal_force: n,
+                    return Ok(PatchForces {
+                        forces,
+                        area: f.area,
+                        p_max: f.p_max,
+                        cut_contact: f.at_cut,
                     })
                 }
-                None if refitted => {
+                // after a refit, still on an edge (or refused there by the model)
+                _ if refitted => {
                     return Err(CurvingError::PatchTooSmall {
                         side: key.side,
                         shift,

@@ -30,6 +30,20 @@ fn run_out(name: &str, args: &[&str]) -> (Output, PathBuf) {
     (o, d)
 }
 
+/// `wheelrail contact CASE --out DIR/out` run in `dir`.
+fn contact_in(dir: &Path, case: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_wheelrail"))
+        .current_dir(dir)
+        .args([
+            "contact",
+            case.to_str().unwrap(),
+            "--out",
+            dir.join("out").to_str().unwrap(),
+        ])
+        .output()
+        .expect("run wheelrail")
+}
+
 fn f(v: &Value, key: &str) -> f64 {
     v[key].as_f64().unwrap_or_else(|| panic!("{key} missing in {v}"))
 }
@@ -741,16 +755,7 @@ fn flange_onset_warning_agrees_with_the_geometry_table() {
         .replace("../data/profiles", profiles.to_str().unwrap());
     let case = d.join("onset.toml");
     std::fs::write(&case, text).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_wheelrail"))
-        .current_dir(&d)
-        .args([
-            "contact",
-            case.to_str().unwrap(),
-            "--out",
-            d.join("out").to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
+    let o = contact_in(&d, &case);
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{err}");
     let expected = format!("x_f ≈ {:.3} mm", x_f * 1e3);
@@ -785,16 +790,7 @@ fn coarse_or_truncated_gap_is_warned_about() {
             text.replace("side = \"left\"\n", &format!("side = \"left\"\n{extra}\n")),
         )
         .unwrap();
-        let o = Command::new(env!("CARGO_BIN_EXE_wheelrail"))
-            .current_dir(&d)
-            .args([
-                "contact",
-                case.to_str().unwrap(),
-                "--out",
-                d.join("out").to_str().unwrap(),
-            ])
-            .output()
-            .unwrap();
+        let o = contact_in(&d, &case);
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(o.status.success(), "{extra}: {err}");
         if key.is_empty() {
