@@ -120,3 +120,29 @@ fn model_warm_start_equals_cold_model() {
         assert!((a.fy - b.fy).abs() <= 1e-6 * mu_n, "step {k}: Fy {} vs {}", a.fy, b.fy);
     }
 }
+
+/// zero_creepage_after_a_warm_start_gives_no_force
+///
+/// Source: limit case — without creepage the rigid slip is zero and the
+/// steady rolling traction is zero (Kalker 1990 §1.6: the traction is
+/// driven by the slip). A warm start from a loaded solution used to be
+/// accepted as converged (its residual scale ρ max|w| is zero) and
+/// returned the previous creepage's forces; found by the table builder.
+/// Grid: 32 × 32 (CONTACT's example ellipse).
+#[test]
+fn zero_creepage_after_a_warm_start_gives_no_force() {
+    let warm = Exact {
+        warm_start: true,
+        ..Exact::new(32, 32).unwrap()
+    };
+    let e = EllipticPatch::new(8e-3, 4e-3, 82000.0, 82e9, 0.28).unwrap();
+    let input = |c| CreepInput {
+        patch: ContactPatch::Ellipse(e),
+        friction: 0.3,
+        creepage: c,
+    };
+    let loaded = warm.forces(&input(Creepage::new(1e-3, 0.0, 0.2))).unwrap();
+    assert!(loaded.fx.abs() > 1e3);
+    let zero = warm.forces(&input(Creepage::new(0.0, 0.0, 0.0))).unwrap();
+    assert_eq!((zero.fx, zero.fy, zero.mz), (0.0, 0.0, Some(0.0)), "{zero:?}");
+}

@@ -377,7 +377,10 @@ pub fn solve_rolling_from(
         )
     };
     let n = influence.grid().len();
-    if let Some(st) = start.filter(|st| st.tx.len() == n && st.ty.len() == n) {
+    // no creepage, no traction: the residual scale ρ max|w| is zero, so a
+    // warm start would be accepted as converged whatever it holds
+    let creeping = creepage.xi != 0.0 || creepage.eta != 0.0 || creepage.phi != 0.0;
+    if let Some(st) = start.filter(|st| creeping && st.tx.len() == n && st.ty.len() == n) {
         match solve(influence, pressure, friction, Kind::Rolling, &rigid, options, Some(st)) {
             Err(ExactError::NotConverged { .. }) => {}
             other => return other,
