@@ -47,6 +47,11 @@ fn bench_creep(c: &mut Criterion) {
     c.bench_function("heuristic_forces (Moas Example #1)", |b| {
         b.iter(|| Heuristic.forces(black_box(&input)))
     });
+    // the shipped exact-theory table (ν = 0.30 of the thesis' steel is tabulated)
+    let table = wheelrail_contact::creep::Table::new(wheelrail_contact::creep::table::shipped());
+    c.bench_function("table_forces, shipped exact table (Moas Example #1)", |b| {
+        b.iter(|| table.forces(black_box(&input)))
+    });
     // a new load on the same contact (the curving solver's case): a, b
     // rescale, Kalker's coefficients are kept
     let wheelrail_contact::creep::ContactPatch::Ellipse(patch) = input.patch.clone() else {

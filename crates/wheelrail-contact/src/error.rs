@@ -155,4 +155,18 @@ pub enum CreepError {
     /// contact at the grid edge, ...), with its own numbers.
     #[error("exact theory: {0}")]
     Exact(#[from] crate::exact::ExactError),
+    /// The `table` model was asked for a point outside its table.
+    #[error("{quantity} = {value:.5} is outside the creep table ({count} tabulated, {min:.5} … {max:.5}); build a table that covers it (wheelrail table build) or use the model it was built from")]
+    TableRange {
+        /// which table parameter
+        quantity: &'static str,
+        /// the value asked for
+        value: f64,
+        /// the smallest tabulated value
+        min: f64,
+        /// the largest tabulated value
+        max: f64,
+        /// how many values the table has along that parameter
+        count: usize,
+    },
 }

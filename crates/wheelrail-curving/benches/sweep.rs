@@ -1,6 +1,7 @@
 //! 100-point speed sweep on the Manchester benchmark pair (S1002/UIC60,
 //! W = 100 kN, μ = 0.3, R = 500 m, φ_SE = 0.08 rad, V = 5 … 44.6 m/s),
-//! heuristic and FASTSIM (20×20) creep. The contact table (±9 mm at
+//! heuristic, FASTSIM (20×20) and the shipped exact-theory table (`table`)
+//! creep. Steel ν = 0.28: inside the shipped table. The contact table (±9 mm at
 //! 0.1 mm) and the curving geometry are built once outside the timed part;
 //! their build time, the iteration counts and any failed point are printed.
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -82,9 +83,11 @@ fn bench(c: &mut Criterion) {
     let points = points();
     let heuristic = Heuristic;
     let fastsim = Fastsim::new(FastsimGrid::new(20, 20).unwrap()).unwrap();
+    let table = wheelrail_contact::creep::Table::new(wheelrail_contact::creep::table::shipped());
     for (name, model) in [
         ("heuristic", &heuristic as &dyn CreepModel),
         ("fastsim_20x20", &fastsim),
+        ("table", &table),
     ] {
         let problem = CurvingProblem {
             geometry: &geometry,

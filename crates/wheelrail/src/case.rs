@@ -38,6 +38,8 @@ pub struct RawCase {
     pub contact: Option<crate::commands::contact::RawContact>,
     /// `[curving]`: steady curving (`wheelrail curve`)
     pub curving: Option<crate::commands::curve::RawCurving>,
+    /// `[table]`: a creep-force table to build (`wheelrail table build`)
+    pub table: Option<crate::commands::table::RawTable>,
 }
 
 /// `[patch]`: an elliptic contact patch by its semi-axes and load (instead of `[hertz]`).
@@ -66,6 +68,8 @@ pub struct RawCreep {
     pub traction_map: Option<RawTractionMap>,
     /// `[creep.exact]`
     pub exact: Option<crate::models::RawExact>,
+    /// `[creep.table]`
+    pub table: Option<crate::models::RawTableModel>,
 }
 
 /// `[creep.sweep]`: one creepage swept over a range.

@@ -110,12 +110,54 @@ enum Command {
         #[command(flatten)]
         common: CommonArgs,
     },
+    /// Creep-force tables: build one from a model (default the exact theory), or show one.
+    Table {
+        #[command(subcommand)]
+        action: TableAction,
+    },
     /// Regenerate every thesis example the program can compute, as an HTML report.
     Reproduce {
         /// Output directory of the report (default: out/report)
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
         /// Also print the report's numbers as one JSON document on stdout.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum TableAction {
+    /// Tabulate a creep model over a/b, ν and the creepages ([table] in the case file); resumable.
+    Build {
+        /// TOML case file with a [table] section (see docs/case-files.md)
+        case: PathBuf,
+        /// Print the table's summary as JSON on stdout instead of the text summary.
+        #[arg(long)]
+        json: bool,
+        /// Output directory (default `out/<case name>/`); the journal of a
+        /// resumable build is `<DIR>.journal`.
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// A table against the model of a case's [table] section: random off-grid errors and the error map.
+    Check {
+        /// TOML case file with a [table] section naming the model to check against
+        case: PathBuf,
+        /// the table file (.wrct)
+        table: PathBuf,
+        /// Print the check as JSON on stdout.
+        #[arg(long)]
+        json: bool,
+        /// Output directory (default `out/<table name>_check/`).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// What a table file holds: model, grid, ranges and measured error.
+    Show {
+        /// a table file (.wrct)
+        file: PathBuf,
+        /// Print it as JSON.
         #[arg(long)]
         json: bool,
     },
@@ -138,6 +180,11 @@ fn main() -> ExitCode {
             smoothing,
             common,
         } => commands::profile::run(&file, smoothing, &common),
+        Command::Table { action } => match action {
+            TableAction::Build { case, json, out } => commands::table::run_build(&case, out, json),
+            TableAction::Check { case, table, json, out } => commands::table::run_check(&case, &table, out, json),
+            TableAction::Show { file, json } => commands::table::run_show(&file, json),
+        },
         Command::Reproduce { out, json } => commands::reproduce::run(out, json),
     };
     match result {

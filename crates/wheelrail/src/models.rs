@@ -17,7 +17,9 @@ use anyhow::{anyhow, bail, Result};
 pub const FASTSIM_WARN_CELLS: usize = 5;
 use serde::Deserialize;
 use wheelrail_contact::creep::fastsim::{FlexibilityWeighting, TractionBound};
-use wheelrail_contact::creep::{ExactSpec, Fastsim, FastsimGrid, ModelKind, ModelSpec, Polach, PolachFrictionDecay};
+use wheelrail_contact::creep::{
+    ExactSpec, Fastsim, FastsimGrid, ModelKind, ModelSpec, Polach, PolachFrictionDecay, Table,
+};
 use wheelrail_contact::exact::model::ExactGrid;
 use wheelrail_contact::CreepError;
 use wheelrail_core::{Dimension, RawQuantity};
@@ -63,12 +65,22 @@ pub struct RawExact {
     pub spin_offset: Option<RawQuantity>,
 }
 
+/// `[creep.table]` / `[curving.table]`: the table file of the `table`
+/// model (default: the shipped table of the exact theory).
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawTableModel {
+    /// a table file written by `wheelrail table build`, relative to the case file
+    pub file: Option<String>,
+}
+
 /// The model sections given under one program section.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct RawModels<'a> {
     pub fastsim: Option<&'a RawFastsim>,
     pub polach: Option<&'a RawPolach>,
     pub exact: Option<&'a RawExact>,
+    pub table: Option<&'a RawTableModel>,
 }
 
 /// The program the models are read for: its section, defaults and limits.
@@ -78,6 +90,8 @@ pub enum Use {
     Creep,
     /// `wheelrail curve`, `[curving.*]`
     Curving,
+    /// `wheelrail table build`, `[table.*]`: the model tabulated
+    Table,
 }
 
 /// FASTSIM's default grid in `wheelrail creep` (the library's 50 × 50).
@@ -93,6 +107,7 @@ impl Use {
         match self {
             Use::Creep => "creep",
             Use::Curving => "curving",
+            Use::Table => "table",
         }
     }
 
@@ -102,7 +117,7 @@ impl Use {
 
     fn fastsim_grid(self) -> usize {
         match self {
-            Use::Creep => CREEP_FASTSIM_GRID,
+            Use::Creep | Use::Table => CREEP_FASTSIM_GRID,
             Use::Curving => CURVE_FASTSIM_GRID,
         }
     }
@@ -110,7 +125,7 @@ impl Use {
     fn exact_grid(self) -> ExactGrid {
         match self {
             // the model's own 64 × 64 (wheelrail_contact::exact::model)
-            Use::Creep => ExactGrid::default(),
+            Use::Creep | Use::Table => ExactGrid::default(),
             Use::Curving => ExactGrid {
                 nx: CURVE_EXACT_GRID,
                 ny: CURVE_EXACT_GRID,
@@ -152,6 +167,20 @@ impl RawModels<'_> {
             ModelKind::Fastsim => self.fastsim(case, use_).map(ModelSpec::Fastsim),
             ModelKind::Polach => self.polach(case, use_).map(ModelSpec::Polach),
             ModelKind::Exact => self.exact(case, use_).map(ModelSpec::Exact),
+            ModelKind::Table => self.table(case, use_).map(ModelSpec::Table),
+        }
+    }
+
+    /// The table model from `[<use>.table] file`, or the shipped table.
+    pub fn table(&self, case: &CaseFile, use_: Use) -> Result<Table> {
+        match self.table.and_then(|t| t.file.as_deref()) {
+            None => Ok(Table::new(wheelrail_contact::creep::table::shipped())),
+            Some(f) => {
+                let path = case.dir().join(f);
+                let t = crate::commands::table::read_table(&path)
+                    .map_err(|e| anyhow!("{}: {e:#}", case.at(&use_.sub(ModelKind::Table), "file")))?;
+                Ok(Table::new(std::sync::Arc::new(t)))
+            }
         }
     }
 
@@ -267,7 +296,7 @@ impl RawModels<'_> {
         }
         validated(case, use_, ModelSpec::Exact(e))?;
         match use_ {
-            Use::Creep => {
+            Use::Creep | Use::Table => {
                 let max = crate::commands::contact::MAX_ELEMENTS;
                 if e.grid.nx * e.grid.ny > max {
                     bail!(
@@ -313,6 +342,7 @@ mod tests {
             fastsim: c.fastsim.as_ref(),
             polach: c.polach.as_ref(),
             exact: c.exact.as_ref(),
+            table: None,
         };
         for kind in ModelKind::ALL {
             let spec = raw.spec(&file, Use::Creep, kind).unwrap();
@@ -329,7 +359,7 @@ mod tests {
                     assert_eq!((e.grid.nx, e.grid.ny, e.margin), (20, 24, 0.2));
                     assert_eq!(e.tangential.spin_offset, 0.25);
                 }
-                ModelSpec::Linear | ModelSpec::Heuristic => {}
+                ModelSpec::Linear | ModelSpec::Heuristic | ModelSpec::Table(_) => {}
             }
         }
     }

@@ -68,12 +68,14 @@ pub mod heuristic;
 pub mod linear;
 pub mod polach;
 pub mod registry;
+pub mod table;
 
 pub use fastsim::{Fastsim, FastsimGrid, TractionBound};
 pub use heuristic::Heuristic;
 pub use linear::Linear;
 pub use polach::{Polach, PolachFrictionDecay, DRY_RAIL_MU0};
 pub use registry::{ExactSpec, ModelKind, ModelSpec};
+pub use table::{CreepTable, Table};
 
 use crate::error::CreepError;
 use crate::hertz::HertzSolution;

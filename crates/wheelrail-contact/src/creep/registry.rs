@@ -11,10 +11,13 @@
 //! | `fastsim` | [`ModelKind::Fastsim`] | [`ModelSpec::Fastsim`] ([`Fastsim`]) | grid nx × ny, traction bound, flexibility weighting |
 //! | `polach` | [`ModelKind::Polach`] | [`ModelSpec::Polach`] ([`Polach`]) | k_A, k_S (0 < k_S ≤ k_A ≤ 1), friction decay A, B, V |
 //! | `exact` | [`ModelKind::Exact`] | [`ModelSpec::Exact`] ([`ExactSpec`]) | grid nx × ny, margin, normal and tangential solver options, spin offset |
+//! | `table` | [`ModelKind::Table`] | [`ModelSpec::Table`] ([`Table`]) | the table (default: the shipped table of the exact theory, [`super::table::shipped`]) |
 //!
 //! FASTSIM's and Polach's model structs are plain data already and serve as
 //! their specs; the exact model carries a cache of prepared patches, so its
-//! spec is [`ExactSpec`], the same fields without the cache.
+//! spec is [`ExactSpec`], the same fields without the cache. The table
+//! model's spec is the model itself: a shared (`Arc`) table, so a spec is
+//! `Clone`, not `Copy`.
 //!
 //! A case file's raw sections (serde structs mirroring the TOML) are
 //! converted into a spec in one place per program, which then calls
@@ -35,7 +38,7 @@
 //! assert_eq!(model.name(), "exact");
 //! ```
 
-use super::{CreepModel, Fastsim, Heuristic, Linear, Polach};
+use super::{CreepModel, Fastsim, Heuristic, Linear, Polach, Table};
 use crate::error::CreepError;
 use crate::exact::model::{Exact, ExactGrid, PatchCache};
 use crate::exact::normal::NormalOptions;
@@ -55,16 +58,19 @@ pub enum ModelKind {
     Polach,
     /// Kalker's exact half-space theory ([`Exact`])
     Exact,
+    /// a precomputed table of another model ([`Table`])
+    Table,
 }
 
 impl ModelKind {
     /// Every model, in the order the documentation lists them.
-    pub const ALL: [ModelKind; 5] = [
+    pub const ALL: [ModelKind; 6] = [
         ModelKind::Linear,
         ModelKind::Heuristic,
         ModelKind::Fastsim,
         ModelKind::Polach,
         ModelKind::Exact,
+        ModelKind::Table,
     ];
 
     /// The name case files and [`CreepModel::name`] use.
@@ -75,6 +81,7 @@ impl ModelKind {
             ModelKind::Fastsim => "fastsim",
             ModelKind::Polach => "polach",
             ModelKind::Exact => "exact",
+            ModelKind::Table => "table",
         }
     }
 
@@ -186,7 +193,7 @@ impl ExactSpec {
 }
 
 /// A creep-force model with its options (module docs).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum ModelSpec {
     /// Kalker's linear theory
     Linear,
@@ -198,12 +205,15 @@ pub enum ModelSpec {
     Polach(Polach),
     /// Kalker's exact theory with its grid and solver options
     Exact(ExactSpec),
+    /// a creep-force table
+    Table(Table),
 }
 
 impl ModelSpec {
     /// The model `kind` with its default options: FASTSIM 50 × 50 cells,
     /// three flexibilities, parabolic bound; Polach k_A = k_S = 1 without
-    /// friction decay; exact 64 × 64 elements, margin 0.1, spin offset 0.
+    /// friction decay; exact 64 × 64 elements, margin 0.1, spin offset 0;
+    /// the shipped table ([`super::table::shipped`]).
     pub fn default_for(kind: ModelKind) -> ModelSpec {
         match kind {
             ModelKind::Linear => ModelSpec::Linear,
@@ -211,6 +221,7 @@ impl ModelSpec {
             ModelKind::Fastsim => ModelSpec::Fastsim(Fastsim::default()),
             ModelKind::Polach => ModelSpec::Polach(Polach::default()),
             ModelKind::Exact => ModelSpec::Exact(ExactSpec::default()),
+            ModelKind::Table => ModelSpec::Table(Table::new(super::table::shipped())),
         }
     }
 
@@ -222,6 +233,7 @@ impl ModelSpec {
             ModelSpec::Fastsim(_) => ModelKind::Fastsim,
             ModelSpec::Polach(_) => ModelKind::Polach,
             ModelSpec::Exact(_) => ModelKind::Exact,
+            ModelSpec::Table(_) => ModelKind::Table,
         }
     }
 
@@ -237,7 +249,7 @@ impl ModelSpec {
     /// naming the parameter.
     pub fn validate(&self) -> Result<(), CreepError> {
         match self {
-            ModelSpec::Linear | ModelSpec::Heuristic => Ok(()),
+            ModelSpec::Linear | ModelSpec::Heuristic | ModelSpec::Table(_) => Ok(()),
             ModelSpec::Fastsim(f) => f.grid.validate(),
             ModelSpec::Polach(p) => p.validate(),
             ModelSpec::Exact(e) => e.validate(),
@@ -253,6 +265,7 @@ impl ModelSpec {
             ModelSpec::Fastsim(f) => Box::new(*f),
             ModelSpec::Polach(p) => Box::new(*p),
             ModelSpec::Exact(e) => Box::new(e.model()),
+            ModelSpec::Table(t) => Box::new(t.clone()),
         })
     }
 }

@@ -128,6 +128,7 @@ pub fn build_models(
     fastsim: Fastsim,
     polach: Polach,
     exact: ExactSpec,
+    raw_models: &RawModels,
 ) -> Result<Vec<Box<dyn CreepModel>>> {
     let mut models: Vec<Box<dyn CreepModel>> = Vec::new();
     for (i, name) in names.iter().enumerate() {
@@ -137,6 +138,7 @@ pub fn build_models(
             Some(ModelKind::Fastsim) => ModelSpec::Fastsim(fastsim),
             Some(ModelKind::Polach) => ModelSpec::Polach(polach),
             Some(ModelKind::Exact) => ModelSpec::Exact(exact),
+            Some(ModelKind::Table) => raw_models.spec(case, Use::Creep, ModelKind::Table)?,
             None => bail!(
                 "{}: unknown creep model \"{}\"; expected one of {}",
                 case.at("creep", &format!("models[{i}]")),
@@ -296,6 +298,7 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
         fastsim: c.fastsim.as_ref(),
         polach: c.polach.as_ref(),
         exact: c.exact.as_ref(),
+        table: c.table.as_ref(),
     };
     let fastsim = raw_models.fastsim(case, Use::Creep)?;
     let polach = raw_models.polach(case, Use::Creep)?;
@@ -304,13 +307,14 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
         None => DEFAULT_MODELS.iter().map(|k| k.name().to_string()).collect(),
     };
     let exact = raw_models.exact(case, Use::Creep)?;
-    let models = build_models(case, &names, fastsim, polach, exact)?;
+    let models = build_models(case, &names, fastsim, polach, exact, &raw_models)?;
     let listed = |name: &str| models.iter().any(|m| m.name() == name);
     for (section, given, model) in [
         ("creep.fastsim", c.fastsim.is_some(), "fastsim"),
         ("creep.traction_map", c.traction_map.is_some(), "fastsim"),
         ("creep.polach", c.polach.is_some(), "polach"),
         ("creep.exact", c.exact.is_some(), "exact"),
+        ("creep.table", c.table.is_some(), "table"),
     ] {
         if given && !listed(model) {
             bail!(

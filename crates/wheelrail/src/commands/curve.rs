@@ -96,7 +96,7 @@ impl CurveCase {
                 let patches = ProfilePatches::new(solver.clone(), GapOptions::default(), options, self.materials);
                 (ModelSpec::Exact(e), Some(patches))
             }
-            (spec, _) => (*spec, None),
+            (spec, _) => (spec.clone(), None),
         };
         // checked against its keys when read
         let model = spec.build().map_err(|e| anyhow!("[curving.{}]: {e}", c.model.name()))?;

@@ -10,3 +10,5 @@ pub mod reproduce;
 pub mod reproduce_curving;
 pub mod reproduce_exact;
 pub mod reproduce_patches;
+pub mod reproduce_table;
+pub mod table;

@@ -45,7 +45,7 @@ struct GeometrySummary {
 
 pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     let dir = out.unwrap_or_else(|| PathBuf::from("out/report"));
-    let steps = 6;
+    let steps = 7;
     let bar = ProgressBar::new(steps)
         .with_style(ProgressStyle::with_template("{spinner} [{pos}/{len}] {msg}").expect("static template"));
 
@@ -76,6 +76,11 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
         crate::commands::reproduce_patches::compute().context("curving on the profiles' contact patches")?;
     bar.inc(1);
 
+    bar.set_message("the creep table against the exact theory; curving with it");
+    let table_results =
+        crate::commands::reproduce_table::compute(&f7_case).context("the creep table against the exact theory")?;
+    bar.inc(1);
+
     bar.set_message("writing the report");
     let mut files = Outputs::default();
     let mut report = Report::default();
@@ -91,6 +96,8 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     crate::commands::reproduce_curving::section(&mut report, &mut files).context("section 5.4, steady curving")?;
     crate::commands::reproduce_patches::section(&patch_runs, &mut report, &mut files)
         .context("curving on the profiles' contact patches")?;
+    crate::commands::reproduce_table::section(&table_results, &mut report, &mut files)
+        .context("the creep table against the exact theory")?;
     later_section(&mut report);
     let html = report.html(
         "wheelrail: the examples of Moas (1987), reproduced",

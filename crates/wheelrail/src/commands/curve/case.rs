@@ -4,7 +4,7 @@
 
 use crate::case::CaseFile;
 use crate::commands::geometry::{self, GeometryCase};
-use crate::models::{RawExact, RawFastsim, RawModels, RawPolach, Use};
+use crate::models::{RawExact, RawFastsim, RawModels, RawPolach, RawTableModel, Use};
 use anyhow::{bail, Result};
 use serde::Deserialize;
 use wheelrail_contact::creep::{ModelKind, ModelSpec};
@@ -48,6 +48,8 @@ pub struct RawCurving {
     pub polach: Option<RawPolach>,
     /// `[curving.exact]`
     pub exact: Option<RawExact>,
+    /// `[curving.table]`
+    pub table: Option<RawTableModel>,
     /// `[curving.solver]`
     pub solver: Option<RawCurveSolver>,
 }
@@ -247,6 +249,7 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
         fastsim: c.fastsim.as_ref(),
         polach: c.polach.as_ref(),
         exact: c.exact.as_ref(),
+        table: c.table.as_ref(),
     }
     .spec(case, Use::Curving, kind)?;
     let profile_patches = match &c.contact_patch {

@@ -1,0 +1,266 @@
+//! `table`: a creep-force model read from a precomputed table of another
+//! model (by default Kalker's exact theory), at the cost of an
+//! interpolation — Kalker's "book of tables" (USETAB) done by measured
+//! error.
+//!
+//! # What is tabulated
+//!
+//! For a Hertz ellipse the normalised forces f = (Fx, Fy)/(μN), mz =
+//! Mz/(μN c) of the exact theory depend only on the axis ratio a/b,
+//! Poisson's ratio ν and the normalised creepages υ (T1 in [`param`]): the
+//! table is independent of size, load, modulus and μ. It holds, for each
+//! tabulated ν and each node of ln(a/b), the value h = f/s on a grid of the
+//! creepage's magnitude s ∈ [0, 1] and direction θ, ψ (T2–T3 in
+//! [`param`]), together with the linear creep matrix M of that node.
+//!
+//! * **Linear limit.** The nodes s = 0 hold R_K M d/L, so f → M υ as υ → 0
+//!   to the interpolation error of a linear function of the direction:
+//!   Kalker's linear theory *of the grid the table was built on* (for the
+//!   exact theory on 64 × 64 elements that is Table E.3 + 1.0…2.6 %, the
+//!   grid's discretisation error, [`crate::exact::model`]).
+//! * **Saturation knee and full slip.** The nodes s = 1 hold the model at
+//!   s = 1 − [`FULL_SLIP_GAP`] (|v| = 3·10⁴, beyond full slip for pure
+//!   creepage; with spin within about 1e-4 of the limit). Nothing is
+//!   special at the knee (the point where the stick area vanishes): the
+//!   cubic in s runs through it and the refinement puts nodes there while
+//!   the error there exceeds the tolerance. The in-plane force is finally
+//!   limited to |F| ≤ μN (a cubic can overshoot the plateau by a few 1e-4).
+//! * **Interpolation**: piecewise cubic in each of ln(a/b), s, θ, ψ
+//!   ([`interp`]); in ln(a/b) the four neighbouring nodes are each
+//!   evaluated at the *same* υ with their own scaling L and then combined,
+//!   so interpolating across a/b compares like with like. ν is not
+//!   interpolated: it must be within [`POISSON_MATCH`] of a tabulated value.
+//! * **Range**: a/b outside the table's range, a ν not tabulated, or a
+//!   non-Hertzian patch are errors ([`CreepError::TableRange`],
+//!   [`CreepError::UnsupportedPatch`]), never an extrapolation. Every
+//!   creepage is inside (s ∈ [0, 1] covers all of them).
+//! * **Symmetry**: the mirror (η, φ) → −(η, φ) is built in ([`param`]), so
+//!   the table is mirror-symmetric to round-off; no other symmetry is
+//!   assumed.
+//!
+//! The builder ([`build`]) chooses the nodes by the measured interpolation
+//! error; the file format is [`format`]. The default table the binary ships
+//! is documented in docs/contact.md, with its error map.
+//!
+//! # References
+//!
+//! - J.J. Kalker, *Three-Dimensional Elastic Bodies in Rolling Contact*,
+//!   Kluwer 1990, §2.1 (the normalisation), §5 (the exact theory), and the
+//!   "book of tables" of his program USETAB.
+
+pub mod build;
+pub mod format;
+pub mod interp;
+pub mod param;
+
+use super::{CreepForces, CreepInput, CreepModel};
+use crate::error::CreepError;
+use interp::Axis;
+use param::{Normalised, Polar};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+const MODEL: &str = "table";
+
+/// How far below s = 1 the full-slip nodes are evaluated [-].
+pub const FULL_SLIP_GAP: f64 = 1e-4;
+
+/// A ν is matched to a tabulated one within this [-].
+pub const POISSON_MATCH: f64 = 5e-4;
+
+/// Where a table came from: the model it tabulates and how it was built.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Provenance {
+    /// the tabulated model's name (`exact`, `fastsim`, ...)
+    pub model: String,
+    /// the model's options as the builder's caller describes them (e.g.
+    /// the grid `64x64`, margin, solver tolerances), free text
+    pub options: String,
+    /// the program and version that built it
+    pub program: String,
+    /// the builder's own report: passes, points, measured errors
+    pub report: build::BuildReport,
+}
+
+/// The values of one (ν, a/b) node.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Slice {
+    /// M: ∂(fx, fy, mz)/∂(υx, υy, υφ) of the model in the linear limit,
+    /// rows (fx, fy, mz)
+    pub linear: [[f64; 3]; 3],
+    /// the three scales of v in (T2) [`param::scaling`], all positive
+    pub scale: [f64; 3],
+    /// h = f/s per node, index ((i_s · n_θ) + i_θ) · n_ψ + i_ψ, three values each
+    pub h: Vec<[f64; 3]>,
+}
+
+/// The shipped table file (docs/contact.md, "Creep tables"): the exact
+/// theory on Hertz ellipses at ν = 0.28 and 0.30, built by
+/// `wheelrail table build data/tables/exact_hertz.toml`.
+pub const SHIPPED: &[u8] = include_bytes!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../data/tables/exact_hertz.wrct"
+));
+
+/// The shipped table, read once and shared.
+pub fn shipped() -> Arc<CreepTable> {
+    static TABLE: std::sync::OnceLock<Arc<CreepTable>> = std::sync::OnceLock::new();
+    TABLE
+        .get_or_init(|| Arc::new(format::from_bytes(SHIPPED).expect("the shipped creep table is a valid table file")))
+        .clone()
+}
+
+/// A creep-force table (module docs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CreepTable {
+    /// what was tabulated and how
+    pub provenance: Provenance,
+    /// the tabulated Poisson's ratios, increasing
+    pub poisson: Vec<f64>,
+    /// nodes of ln(a/b)
+    pub ratio: Axis,
+    /// nodes of s ∈ [0, 1]
+    pub s: Axis,
+    /// nodes of θ ∈ [0, π]
+    pub theta: Axis,
+    /// nodes of ψ ∈ [0, π]
+    pub psi: Axis,
+    /// per node (ν, ln a/b), index i_ν · n_ratio + i_ratio
+    pub slices: Vec<Slice>,
+}
+
+impl CreepTable {
+    /// The index of the tabulated ν within [`POISSON_MATCH`] of `nu`.
+    pub fn poisson_index(&self, nu: f64) -> Result<usize, CreepError> {
+        self.poisson
+            .iter()
+            .position(|&p| (p - nu).abs() <= POISSON_MATCH)
+            .ok_or(CreepError::TableRange {
+                quantity: "Poisson's ratio ν",
+                value: nu,
+                min: self.poisson[0],
+                max: self.poisson[self.poisson.len() - 1],
+                count: self.poisson.len(),
+            })
+    }
+
+    /// The range of a/b the table covers.
+    pub fn ratio_range(&self) -> (f64, f64) {
+        (self.ratio.min().exp(), self.ratio.max().exp())
+    }
+
+    /// The slice of node (i_ν, i_ratio).
+    pub fn slice(&self, i_nu: usize, i_ratio: usize) -> &Slice {
+        &self.slices[i_nu * self.ratio.len() + i_ratio]
+    }
+
+    /// h interpolated in (s, θ, ψ) on one slice.
+    fn slice_value(&self, slice: &Slice, p: &Polar) -> [f64; 3] {
+        let (ss, st, sp) = (
+            self.s.stencil(p.s),
+            self.theta.stencil(p.theta),
+            self.psi.stencil(p.psi),
+        );
+        let (nt, np) = (self.theta.len(), self.psi.len());
+        let mut h = [0.0; 3];
+        for (a, wa) in ss.weights.iter().enumerate() {
+            for (b, wb) in st.weights.iter().enumerate() {
+                let wab = wa * wb;
+                let row = ((ss.first + a) * nt + st.first + b) * np + sp.first;
+                for (c, wc) in sp.weights.iter().enumerate() {
+                    let w = wab * wc;
+                    let v = &slice.h[row + c];
+                    h[0] += w * v[0];
+                    h[1] += w * v[1];
+                    h[2] += w * v[2];
+                }
+            }
+        }
+        h
+    }
+
+    /// The normalised forces (fx, fy, mz) at ν, ln(a/b) = `ln_ratio` and the
+    /// normalised creepage `u` (T1), before the |f| ≤ 1 limit.
+    pub fn normalised(&self, nu: f64, ln_ratio: f64, u: Normalised) -> Result<[f64; 3], CreepError> {
+        let i_nu = self.poisson_index(nu)?;
+        let (lo, hi) = (self.ratio.min(), self.ratio.max());
+        let slack = 1e-12 * (hi - lo);
+        if !(ln_ratio >= lo - slack && ln_ratio <= hi + slack) {
+            return Err(CreepError::TableRange {
+                quantity: "axis ratio a/b",
+                value: ln_ratio.exp(),
+                min: lo.exp(),
+                max: hi.exp(),
+                count: self.ratio.len(),
+            });
+        }
+        let sq = self.ratio.stencil(ln_ratio);
+        let mut f = [0.0; 3];
+        for (j, wj) in sq.weights.iter().enumerate() {
+            let slice = self.slice(i_nu, sq.first + j);
+            let p = Polar::of(u, slice.scale);
+            let h = self.slice_value(slice, &p);
+            f[0] += wj * p.s * h[0];
+            f[1] += wj * p.s * h[1] * p.mirror;
+            f[2] += wj * p.s * h[2] * p.mirror;
+        }
+        Ok(f)
+    }
+
+    /// [`CreepTable::normalised`] with the in-plane force limited to
+    /// |(fx, fy)| ≤ 1 (module docs), as the model returns it.
+    pub fn normalised_limited(&self, nu: f64, ln_ratio: f64, u: Normalised) -> Result<[f64; 3], CreepError> {
+        let f = self.normalised(nu, ln_ratio, u)?;
+        let t = f[0].hypot(f[1]);
+        let limit = if t > 1.0 { 1.0 / t } else { 1.0 };
+        Ok([f[0] * limit, f[1] * limit, f[2]])
+    }
+}
+
+/// The `table` creep model: a shared [`CreepTable`].
+#[derive(Clone, Debug)]
+pub struct Table {
+    /// the table (read once, shared by clones)
+    pub table: Arc<CreepTable>,
+}
+
+impl Table {
+    /// The model on `table`.
+    pub fn new(table: Arc<CreepTable>) -> Self {
+        Table { table }
+    }
+}
+
+impl PartialEq for Table {
+    /// Two models are equal when they share a table or their tables are equal.
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.table, &other.table) || self.table == other.table
+    }
+}
+
+impl CreepModel for Table {
+    fn name(&self) -> &'static str {
+        MODEL
+    }
+
+    /// (T1): normalise, interpolate, limit |F| ≤ μN, scale back.
+    fn forces(&self, input: &CreepInput) -> Result<CreepForces, CreepError> {
+        input.validate()?;
+        let e = input.ellipse_for(MODEL)?;
+        let mu_n = input.mu_n();
+        let c = e.c();
+        let k = e.shear_modulus * c * c / mu_n;
+        let cr = input.creepage;
+        let u = Normalised {
+            ux: k * cr.xi,
+            uy: k * cr.eta,
+            uf: k * c * cr.phi,
+        };
+        let f = self.table.normalised_limited(e.poisson_ratio, (e.a / e.b).ln(), u)?;
+        Ok(CreepForces {
+            fx: mu_n * f[0],
+            fy: mu_n * f[1],
+            mz: Some(mu_n * c * f[2]),
+        })
+    }
+}

@@ -1,0 +1,550 @@
+//! `wheelrail table build CASE.toml`: tabulate a creep model (default the
+//! exact theory) for the `table` creep model; `wheelrail table show FILE`:
+//! what a table holds and how accurate it was measured to be.
+//!
+//! The build is resumable: every evaluated point is appended to a journal
+//! beside the output folder (`<out>.journal`) as it is finished; a rerun of
+//! the same case reads it and evaluates only what is missing (a journal of
+//! another case or model is refused by its fingerprint and started
+//! afresh). The journal is removed when the table is written.
+
+use crate::case::CaseFile;
+use crate::models::{RawExact, RawFastsim, RawModels, RawPolach, Use};
+use crate::output::{csv_string, say, Outputs};
+use crate::plot::heat_map_svg;
+use anyhow::{anyhow, bail, Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Deserialize;
+use std::collections::HashMap;
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use wheelrail_contact::creep::table::build::{
+    build, error_map, validate, BuildError, BuildOptions, ErrorMap, ModelSource, OnPoint, PointSource, Progress, Query,
+};
+
+/// The error map's cells in a/b and s, and directions per cell.
+const MAP_RATIO: usize = 16;
+const MAP_S: usize = 12;
+const MAP_DIRECTIONS: usize = 6;
+use wheelrail_contact::creep::table::{format, CreepTable};
+use wheelrail_contact::creep::{ModelKind, ModelSpec};
+
+/// `[table]`: what to tabulate and how finely.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawTable {
+    /// the model to tabulate (default "exact")
+    pub model: Option<String>,
+    /// Poisson's ratios (default 0.28, 0.30)
+    pub poisson: Option<Vec<f64>>,
+    /// smallest and largest a/b (default 0.05, 20)
+    pub ratio_min: Option<f64>,
+    pub ratio_max: Option<f64>,
+    /// first grid: nodes of ln(a/b), s, θ, ψ (default 9 each)
+    pub initial_nodes: Option<[usize; 4]>,
+    /// the most nodes per axis (default 33)
+    pub max_nodes: Option<usize>,
+    /// target interpolation error, a fraction of μN (default 0.004)
+    pub tolerance: Option<f64>,
+    pub max_passes: Option<usize>,
+    pub refine_per_pass: Option<usize>,
+    pub max_evaluations: Option<usize>,
+    pub samples: Option<usize>,
+    pub validation: Option<usize>,
+    pub seed: Option<u64>,
+    /// the model sections
+    pub exact: Option<RawExact>,
+    pub fastsim: Option<RawFastsim>,
+    pub polach: Option<RawPolach>,
+}
+
+/// The build's options and the model, validated.
+struct TableCase {
+    spec: ModelSpec,
+    options: BuildOptions,
+    /// the model's options in words, for the provenance
+    describe: String,
+}
+
+fn load_case(case: &CaseFile) -> Result<TableCase> {
+    let Some(t) = case.raw.table.as_ref() else {
+        bail!("{}: no [table] section (see docs/case-files.md)", case.path.display());
+    };
+    let name = t.model.as_deref().unwrap_or("exact");
+    let kind = ModelKind::from_name(name).ok_or_else(|| {
+        anyhow!(
+            "{}: unknown model {name:?}; expected one of {}",
+            case.at("table", "model"),
+            ModelKind::names()
+        )
+    })?;
+    match kind {
+        ModelKind::Linear => bail!(
+            "{}: the linear theory does not saturate, a table of it is the linear theory itself; tabulate exact, fastsim or heuristic",
+            case.at("table", "model")
+        ),
+        ModelKind::Polach => bail!(
+            "{}: Polach's method gives no spin moment Mz, which the table holds; tabulate exact, fastsim or heuristic",
+            case.at("table", "model")
+        ),
+        ModelKind::Table => bail!("{}: a table of a table is the table itself", case.at("table", "model")),
+        _ => {}
+    }
+    let raw = RawModels {
+        fastsim: t.fastsim.as_ref(),
+        polach: t.polach.as_ref(),
+        exact: t.exact.as_ref(),
+        table: None,
+    };
+    let mut spec = raw.spec(case, Use::Table, kind)?;
+    if let ModelSpec::Exact(e) = &mut spec {
+        // neighbouring points of a task are neighbours in s: start each
+        // rolling solve from the last (the converged result is the same to
+        // the solver's tolerance, wheelrail_contact::exact::model)
+        e.warm_start = true;
+    }
+    let d = BuildOptions::default();
+    let max = t.max_nodes.unwrap_or(d.max_nodes[0]);
+    let options = BuildOptions {
+        poisson: t.poisson.clone().unwrap_or(d.poisson),
+        ratio_min: t.ratio_min.unwrap_or(d.ratio_min),
+        ratio_max: t.ratio_max.unwrap_or(d.ratio_max),
+        initial: t.initial_nodes.unwrap_or(d.initial),
+        max_nodes: [max; 4],
+        tolerance: t.tolerance.unwrap_or(d.tolerance),
+        max_passes: t.max_passes.unwrap_or(d.max_passes),
+        refine_per_pass: t.refine_per_pass.unwrap_or(d.refine_per_pass),
+        max_evaluations: t.max_evaluations.unwrap_or(d.max_evaluations),
+        samples: t.samples.unwrap_or(d.samples),
+        validation: t.validation.unwrap_or(d.validation),
+        seed: t.seed.unwrap_or(d.seed),
+    };
+    options.validate().map_err(|e| match e {
+        BuildError::Option { name, .. } => {
+            let key = match name {
+                "initial" => "initial_nodes",
+                other => other,
+            };
+            anyhow!("{}: {e}", case.at("table", key))
+        }
+        other => anyhow!("{}: {other}", case.at("table", "")),
+    })?;
+    let describe = match &spec {
+        ModelSpec::Exact(e) => format!(
+            "exact: {} x {} elements, margin {}, normal tolerance {:e}, tangential tolerance {:e}, spin offset {}, warm start {}",
+            e.grid.nx, e.grid.ny, e.margin, e.normal.tolerance, e.tangential.tolerance, e.tangential.spin_offset, e.warm_start
+        ),
+        ModelSpec::Fastsim(f) => format!("fastsim: {} x {} cells, {:?} bound, {:?} weighting", f.grid.nx, f.grid.ny, f.bound, f.weighting),
+        other => other.name().to_string(),
+    };
+    Ok(TableCase {
+        spec,
+        options,
+        describe,
+    })
+}
+
+/// The journal of a resumable build (module docs): magic, fingerprint,
+/// then 8 f64 per point (ν, a/b, υx, υy, υφ, fx, fy, mz).
+struct Journal {
+    path: PathBuf,
+    known: HashMap<[u64; 5], [f64; 3]>,
+    file: Mutex<std::fs::File>,
+}
+
+const JOURNAL_MAGIC: &[u8; 8] = b"WRJRNL01";
+
+fn fingerprint(case: &TableCase) -> u64 {
+    // FNV-1a of the model and the options that change the values (not the
+    // refinement settings: a point is a point)
+    let text = format!("{} | {:?}", case.describe, case.options.poisson);
+    text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
+    })
+}
+
+impl Journal {
+    fn open(path: PathBuf, print: u64) -> Result<Journal> {
+        let mut known = HashMap::new();
+        if let Ok(mut f) = std::fs::File::open(&path) {
+            let mut bytes = Vec::new();
+            f.read_to_end(&mut bytes)
+                .with_context(|| format!("cannot read the journal {}", path.display()))?;
+            let ok = bytes.len() >= 16 && &bytes[..8] == JOURNAL_MAGIC && bytes[8..16] == print.to_le_bytes();
+            if ok {
+                for rec in bytes[16..].chunks_exact(64) {
+                    let v: Vec<f64> = rec
+                        .chunks_exact(8)
+                        .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes")))
+                        .collect();
+                    let key = [v[0], v[1], v[2], v[3], v[4]].map(f64::to_bits);
+                    if v[5..].iter().all(|x| x.is_finite()) {
+                        known.insert(key, [v[5], v[6], v[7]]);
+                    }
+                }
+                if !known.is_empty() {
+                    eprintln!("resuming: {} points read from {}", known.len(), path.display());
+                }
+            } else {
+                eprintln!(
+                    "warning: {} belongs to another table case or model; starting afresh",
+                    path.display()
+                );
+            }
+            if !ok {
+                std::fs::remove_file(&path).with_context(|| format!("cannot replace {}", path.display()))?;
+            }
+        }
+        if let Some(dir) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).with_context(|| format!("cannot create folder {}", dir.display()))?;
+        }
+        let fresh = !path.exists();
+        let mut file = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&path)
+            .with_context(|| format!("cannot write the journal {}", path.display()))?;
+        if fresh {
+            file.write_all(JOURNAL_MAGIC)?;
+            file.write_all(&print.to_le_bytes())?;
+        }
+        Ok(Journal {
+            path,
+            known,
+            file: Mutex::new(file),
+        })
+    }
+
+    fn append(&self, q: &Query, v: &[f64; 3]) -> std::io::Result<()> {
+        let mut rec = Vec::with_capacity(64);
+        for x in [q.nu, q.ratio, q.u.ux, q.u.uy, q.u.uf, v[0], v[1], v[2]] {
+            rec.extend_from_slice(&x.to_le_bytes());
+        }
+        self.file.lock().unwrap_or_else(|p| p.into_inner()).write_all(&rec)
+    }
+}
+
+/// The model through the journal.
+struct Resumable<'a> {
+    inner: &'a ModelSource,
+    journal: &'a Journal,
+    failed: Mutex<Option<String>>,
+}
+
+impl PointSource for Resumable<'_> {
+    fn evaluate(&self, queries: &[Query], done: &OnPoint) -> Result<Vec<[f64; 3]>, BuildError> {
+        let mut values = vec![[f64::NAN; 3]; queries.len()];
+        let mut missing = Vec::new();
+        let mut at = Vec::new();
+        for (k, q) in queries.iter().enumerate() {
+            match self.journal.known.get(&q.key()) {
+                Some(v) => {
+                    values[k] = *v;
+                    done(q, v);
+                }
+                None => {
+                    missing.push(*q);
+                    at.push(k);
+                }
+            }
+        }
+        let found = self.inner.evaluate(&missing, &|q, v| {
+            if let Err(e) = self.journal.append(q, v) {
+                *self.failed.lock().unwrap_or_else(|p| p.into_inner()) = Some(e.to_string());
+            }
+            done(q, v)
+        })?;
+        if let Some(e) = self.failed.lock().unwrap_or_else(|p| p.into_inner()).take() {
+            return Err(BuildError::Source(format!(
+                "cannot write the journal {}: {e}",
+                self.journal.path.display()
+            )));
+        }
+        for (k, v) in at.into_iter().zip(found) {
+            values[k] = v;
+        }
+        Ok(values)
+    }
+}
+
+/// A progress bar per phase on a terminal (indicatif draws nothing when
+/// stderr is not a terminal).
+struct Bar(Mutex<ProgressBar>);
+
+impl Progress for Bar {
+    fn phase(&self, name: &str, total: usize) {
+        let bar = ProgressBar::new(total as u64).with_style(
+            ProgressStyle::with_template("{msg:>13} {bar:40} {pos}/{len} points, {eta} left").expect("static template"),
+        );
+        bar.set_message(name.to_string());
+        let mut old = self.0.lock().unwrap_or_else(|p| p.into_inner());
+        old.finish_and_clear();
+        *old = bar;
+    }
+    fn advance(&self, n: usize) {
+        self.0.lock().unwrap_or_else(|p| p.into_inner()).inc(n as u64);
+    }
+}
+
+/// `wheelrail table build`.
+pub fn run_build(path: &Path, out: Option<PathBuf>, json: bool) -> Result<()> {
+    let file = CaseFile::load(path)?;
+    let case = load_case(&file)?;
+    let dir = out.unwrap_or_else(|| {
+        let stem = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "table".into());
+        PathBuf::from("out").join(stem)
+    });
+    let journal_path = PathBuf::from(format!("{}.journal", dir.display()));
+    let journal = Journal::open(journal_path.clone(), fingerprint(&case))?;
+    let source = ModelSource {
+        spec: case.spec.clone(),
+    };
+    let resumable = Resumable {
+        inner: &source,
+        journal: &journal,
+        failed: Mutex::new(None),
+    };
+    let bar = Bar(Mutex::new(ProgressBar::hidden()));
+    let start = std::time::Instant::now();
+    let mut table = build(&resumable, &case.options, &bar).map_err(|e| anyhow!("{}: {e}", file.path.display()))?;
+    bar.0.lock().unwrap_or_else(|p| p.into_inner()).finish_and_clear();
+    table.provenance.model = case.spec.name().to_string();
+    table.provenance.options = case.describe.clone();
+    table.provenance.program = format!("wheelrail {}", env!("CARGO_PKG_VERSION"));
+    let map = error_map(
+        &table,
+        &resumable,
+        MAP_RATIO,
+        MAP_S,
+        MAP_DIRECTIONS,
+        case.options.seed + 1,
+        &bar,
+    )
+    .map_err(|e| anyhow!("{}: {e}", file.path.display()))?;
+    bar.0.lock().unwrap_or_else(|p| p.into_inner()).finish_and_clear();
+    table.provenance.report.seconds = start.elapsed().as_secs_f64();
+    let mut outputs = Outputs::default();
+    outputs.add("creep_table.wrct", format::to_bytes(&table));
+    add_map(&mut outputs, &map, &table, case.spec.name())?;
+    let mut summary = summary(&table);
+    summary.error_map = Some(&map);
+    outputs.add("table_report.json", serde_json::to_string_pretty(&summary)? + "\n");
+    outputs.write_all(&dir)?;
+    drop(journal);
+    let _ = std::fs::remove_file(&journal_path);
+    if json {
+        say(serde_json::to_string_pretty(&summary)?);
+    } else {
+        print_summary(&table);
+        say(format!(
+            "wrote creep_table.wrct, table_report.json, error_map.csv and error_map.svg to {}",
+            dir.display()
+        ));
+    }
+    Ok(())
+}
+
+/// `error_map.csv` and `error_map.svg` of `map`.
+fn add_map(outputs: &mut Outputs, map: &ErrorMap, table: &CreepTable, model: &str) -> Result<()> {
+    let rows: Vec<Vec<f64>> = map
+        .s
+        .iter()
+        .enumerate()
+        .flat_map(|(is, &s)| {
+            let map = &map;
+            map.ln_ratio
+                .iter()
+                .enumerate()
+                .map(move |(iq, &q)| vec![q.exp(), s, 100.0 * map.max[is * map.ln_ratio.len() + iq]])
+        })
+        .collect();
+    outputs.add(
+        "error_map.csv",
+        csv_string(&["a_over_b", "s", "max_error_percent"], &rows)?,
+    );
+    let worst = map.max.iter().cloned().fold(0.0, f64::max);
+    let mut sorted = map.max.clone();
+    sorted.sort_by(f64::total_cmp);
+    let median = sorted[sorted.len() / 2];
+    outputs.add(
+        "error_map.svg",
+        heat_map_svg(
+            &format!("Creep table of {model}: largest error against the model"),
+            &format!(
+                "per cell: max over {MAP_DIRECTIONS} creepage directions and ν = {:?} of |ΔFx|, |ΔFy| (% of μN), |ΔMz| (% of the full-slip spin moment); worst {:.2} %, median cell {:.2} %",
+                table.poisson,
+                100.0 * worst,
+                100.0 * median
+            ),
+            "log10(a/b)",
+            "s = |v| / (|v| + 3)   (0: no creep, 0.5: knee, 1: full slip)",
+            &map.ln_ratio.iter().map(|q| q / std::f64::consts::LN_10).collect::<Vec<_>>(),
+            &map.s,
+            &map.max.iter().map(|e| 100.0 * e).collect::<Vec<_>>(),
+            "error [%]",
+        )?,
+    );
+    Ok(())
+}
+
+/// What `--json` prints and `table_report.json` holds.
+#[derive(serde::Serialize)]
+struct Summary<'a> {
+    provenance: &'a wheelrail_contact::creep::table::Provenance,
+    poisson: &'a [f64],
+    ratio_range: (f64, f64),
+    nodes: [usize; 4],
+    bytes: usize,
+    /// the error map of the build (not stored in the table file)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error_map: Option<&'a wheelrail_contact::creep::table::build::ErrorMap>,
+}
+
+fn summary(t: &CreepTable) -> Summary<'_> {
+    Summary {
+        provenance: &t.provenance,
+        poisson: &t.poisson,
+        ratio_range: t.ratio_range(),
+        nodes: [t.ratio.len(), t.s.len(), t.theta.len(), t.psi.len()],
+        bytes: format::to_bytes(t).len(),
+        error_map: None,
+    }
+}
+
+fn print_summary(t: &CreepTable) {
+    let p = &t.provenance;
+    let r = &p.report;
+    let (lo, hi) = t.ratio_range();
+    say(format!(
+        "creep table of {} ({}), built by {}",
+        p.model, p.options, p.program
+    ));
+    say(format!(
+        "  ν = {:?}, a/b = {lo:.4} … {hi:.4}; nodes ln(a/b) {}, s {}, θ {}, ψ {}",
+        t.poisson,
+        t.ratio.len(),
+        t.s.len(),
+        t.theta.len(),
+        t.psi.len()
+    ));
+    say(format!(
+        "  {} model evaluations in {:.1} s, {} refinement passes to a midpoint tolerance of {:.2} % (stopped: {})",
+        r.evaluations,
+        r.seconds,
+        r.passes.len(),
+        100.0 * r.tolerance,
+        r.stopped
+    ));
+    let v = &r.validation;
+    if v.points > 0 {
+        say(format!(
+            "  error at {} random points against the model: max |Δfx| {:.3} %, |Δfy| {:.3} %, |Δmz| {:.3} % (of μN; mz of the pure-spin full-slip moment); 95th percentile {:.3} %, {:.3} %, {:.3} %",
+            v.points,
+            100.0 * v.max[0],
+            100.0 * v.max[1],
+            100.0 * v.max[2],
+            100.0 * v.p95[0],
+            100.0 * v.p95[1],
+            100.0 * v.p95[2]
+        ));
+    }
+}
+
+/// Reads a table file, naming it in every error.
+pub fn read_table(path: &Path) -> Result<CreepTable> {
+    let bytes = std::fs::read(path).with_context(|| format!("cannot read creep table {}", path.display()))?;
+    format::from_bytes(&bytes).map_err(|e| anyhow!("{}: {e}", path.display()))
+}
+
+/// `wheelrail table show`.
+pub fn run_show(path: &Path, json: bool) -> Result<()> {
+    let t = read_table(path)?;
+    if json {
+        say(serde_json::to_string_pretty(&summary(&t))?);
+    } else {
+        print_summary(&t);
+    }
+    Ok(())
+}
+
+/// `wheelrail table check`: a table against the model of a case's
+/// `[table]` section (the model it was built from, or a finer one): the
+/// random off-grid validation and the error map, without building.
+pub fn run_check(path: &Path, table_path: &Path, out: Option<PathBuf>, json: bool) -> Result<()> {
+    let file = CaseFile::load(path)?;
+    let case = load_case(&file)?;
+    let table = read_table(table_path)?;
+    let dir = out.unwrap_or_else(|| {
+        let stem = table_path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "table".into());
+        PathBuf::from("out").join(format!("{stem}_check"))
+    });
+    let source = ModelSource {
+        spec: case.spec.clone(),
+    };
+    let bar = Bar(Mutex::new(ProgressBar::hidden()));
+    let fail = |e: BuildError| anyhow!("{} against {}: {e}", table_path.display(), file.path.display());
+    let validation = validate(&table, &source, case.options.validation, case.options.seed, &bar).map_err(fail)?;
+    let map = error_map(
+        &table,
+        &source,
+        MAP_RATIO,
+        MAP_S,
+        MAP_DIRECTIONS,
+        case.options.seed + 1,
+        &bar,
+    )
+    .map_err(fail)?;
+    bar.0.lock().unwrap_or_else(|p| p.into_inner()).finish_and_clear();
+    let mut outputs = Outputs::default();
+    add_map(&mut outputs, &map, &table, case.spec.name())?;
+    #[derive(serde::Serialize)]
+    struct Check<'a> {
+        table: String,
+        against: &'a str,
+        validation: &'a wheelrail_contact::creep::table::build::Validation,
+        error_map: &'a ErrorMap,
+    }
+    let check = Check {
+        table: table_path.display().to_string(),
+        against: &case.describe,
+        validation: &validation,
+        error_map: &map,
+    };
+    let text = serde_json::to_string_pretty(&check)?;
+    outputs.add("table_check.json", text.clone() + "\n");
+    outputs.write_all(&dir)?;
+    if json {
+        say(text);
+    } else {
+        let v = &validation;
+        say(format!(
+            "{} against {}: at {} random points max |Δfx| {:.3} %, |Δfy| {:.3} %, |Δmz| {:.3} %; 95th percentile {:.3} %, {:.3} %, {:.3} %; worst at ν = {}, a/b = {:.4}, s = {:.4}, θ = {:.4}, ψ = {:.4}",
+            table_path.display(),
+            case.describe,
+            v.points,
+            100.0 * v.max[0],
+            100.0 * v.max[1],
+            100.0 * v.max[2],
+            100.0 * v.p95[0],
+            100.0 * v.p95[1],
+            100.0 * v.p95[2],
+            v.worst_at[0],
+            v.worst_at[1],
+            v.worst_at[2],
+            v.worst_at[3],
+            v.worst_at[4]
+        ));
+        say(format!(
+            "wrote error_map.csv, error_map.svg and table_check.json to {}",
+            dir.display()
+        ));
+    }
+    Ok(())
+}
