@@ -116,6 +116,23 @@ fn reproduce_writes_the_report() {
     // no temporary folder left beside it
     let left: Vec<_> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(left.len(), 1, "{left:?}");
+    // whole sets or none (output_sets_are_whole_or_none): with a folder
+    // where index.html, the report's last file, goes, a second run fails
+    // and leaves the first report's files as they were
+    let before = mark_previous_set(&report);
+    std::fs::remove_file(report.join("index.html")).unwrap();
+    std::fs::create_dir(report.join("index.html")).unwrap();
+    let before: Vec<(String, Vec<u8>)> = before
+        .into_iter()
+        .map(|(n, c)| if n == "index.html" { (n, Vec::new()) } else { (n, c) })
+        .collect();
+    fails_into(
+        &["reproduce".to_string()],
+        &report,
+        &[],
+        &["index.html", "earlier files"],
+    );
+    assert_unchanged(&report, &before, "reproduce, a folder in the way");
     std::fs::remove_dir_all(&d).unwrap();
 }
 
@@ -781,5 +798,161 @@ fn coarse_grids_are_warned_about() {
         err.contains("warning") && err.contains("[geometry] shift_step"),
         "{err}"
     );
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// The names in a folder (hidden ones included), sorted.
+fn entries(dir: &std::path::Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+/// `wheelrail ARGS --out OUT` in the repository, with extra environment variables.
+fn run_into(args: &[String], out: &std::path::Path, env: &[(&str, &str)]) -> Output {
+    let mut c = bin();
+    c.current_dir(repo()).args(args).arg("--out").arg(out);
+    for (k, v) in env {
+        c.env(k, v);
+    }
+    c.output().unwrap()
+}
+
+/// Runs `args` into `out` expecting the exit status 1, no panic and every
+/// needle in stderr.
+fn fails_into(args: &[String], out: &std::path::Path, env: &[(&str, &str)], needles: &[&str]) {
+    let o = run_into(args, out, env);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{args:?} {env:?}: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?} {env:?}: '{n}' not in {err}");
+    }
+}
+
+/// An earlier output set in `out`: each file replaced by a line naming it
+/// (so a file a failed run replaced is seen), a foreign file `notes.txt`.
+/// Returns the names and contents to compare with.
+fn mark_previous_set(out: &std::path::Path) -> Vec<(String, Vec<u8>)> {
+    for name in entries(out) {
+        std::fs::write(out.join(&name), format!("previous set: {name}\n")).unwrap();
+    }
+    std::fs::write(out.join("notes.txt"), "a user's notes, not ours\n").unwrap();
+    entries(out)
+        .into_iter()
+        .map(|n| {
+            let c = if out.join(&n).is_file() {
+                std::fs::read(out.join(&n)).unwrap()
+            } else {
+                Vec::new()
+            };
+            (n, c)
+        })
+        .collect()
+}
+
+fn assert_unchanged(out: &std::path::Path, before: &[(String, Vec<u8>)], what: &str) {
+    let names: Vec<&String> = before.iter().map(|(n, _)| n).collect();
+    let now = entries(out);
+    assert_eq!(
+        now.iter().collect::<Vec<_>>(),
+        names,
+        "{what}: entries of {}",
+        out.display()
+    );
+    for (n, c) in before {
+        if out.join(n).is_file() {
+            let now = std::fs::read(out.join(n)).unwrap();
+            assert!(&now == c, "{what}: {n} was replaced (it holds {} bytes)", now.len());
+        }
+    }
+}
+
+/// output_sets_are_whole_or_none (issue #14)
+///
+/// Source: the output contract (README; docs/case-files.md, "Outputs"): a
+/// run writes its whole set of files or none, and touches nothing else in
+/// the folder. Before, a run failing on a full disk (a 100 KB tmpfs as
+/// `--out`) left part of its set behind (2 of 5 files of `creep`), and
+/// the files written before the failure replaced those of the earlier run.
+/// Two failures are injected for every command that writes a folder
+/// (`reproduce`: in `reproduce_writes_the_report`):
+/// * a folder standing where the set's last file goes: every other file is
+///   written before that one fails;
+/// * a full disk: `WHEELRAIL_FAIL_WRITE_AFTER=1` makes the second file of
+///   a set fail with "No space left on device" (docs/errors.md), into a
+///   folder holding an earlier set and into a new folder.
+///
+/// Each time: exit 1 with a message naming the file; the earlier set (each
+/// file marked with its name), a foreign file and the folder in the way
+/// are as they were, and no temporary folder is left; a new folder is not
+/// created.
+#[test]
+fn output_sets_are_whole_or_none() {
+    let d = tmp("whole_sets");
+    let curve = d.join("curve2.toml");
+    let text = std::fs::read_to_string(repo().join("examples/mbench_curving.toml")).unwrap();
+    assert!(text.contains("points = 30"));
+    std::fs::write(&curve, text.replace("points = 30", "points = 2")).unwrap();
+    let s = |v: &[&str]| -> Vec<String> { v.iter().map(|x| x.to_string()).collect() };
+    let commands: Vec<(&str, Vec<String>, &str)> = vec![
+        (
+            "hertz",
+            s(&["hertz", "examples/thesis_ex1_hertz.toml"]),
+            "hertz_pressure.svg",
+        ),
+        (
+            "creep",
+            s(&["creep", "examples/thesis_ex1_creep.toml"]),
+            "traction_map.csv",
+        ),
+        (
+            "geometry",
+            s(&["geometry", "examples/mbench_s1002_uic60.toml"]),
+            "geometry.svg",
+        ),
+        (
+            "contact",
+            s(&["contact", "examples/thesis_ex1_exact.toml"]),
+            "traction.svg",
+        ),
+        ("curve", s(&["curve", curve.to_str().unwrap()]), "curve_lv.svg"),
+        ("profile", s(&["profile", "UIC60"]), "UIC60.svg"),
+    ];
+    for (name, args, last) in &commands {
+        let out = d.join(name).join("out");
+        let o = run_into(args, &out, &[]);
+        assert!(o.status.success(), "{name}: {}", String::from_utf8_lossy(&o.stderr));
+        assert!(out.join(last).is_file(), "{name}: {last} is written");
+        let before = mark_previous_set(&out);
+        // a folder where the last file goes
+        std::fs::remove_file(out.join(last)).unwrap();
+        std::fs::create_dir(out.join(last)).unwrap();
+        std::fs::write(out.join(last).join("keep.txt"), "in the way\n").unwrap();
+        let before: Vec<(String, Vec<u8>)> = before
+            .into_iter()
+            .map(|(n, c)| if n == *last { (n, Vec::new()) } else { (n, c) })
+            .collect();
+        fails_into(args, &out, &[], &[last]);
+        assert_unchanged(&out, &before, &format!("{name}, a folder in the way"));
+        assert!(
+            out.join(last).join("keep.txt").is_file(),
+            "{name}: the folder in the way is kept"
+        );
+        std::fs::remove_dir_all(out.join(last)).unwrap();
+        let before: Vec<(String, Vec<u8>)> = before.into_iter().filter(|(n, _)| n != last).collect();
+        // a full disk, over the earlier set and into a new folder
+        let full = [("WHEELRAIL_FAIL_WRITE_AFTER", "1")];
+        fails_into(args, &out, &full, &["No space left on device"]);
+        assert_unchanged(&out, &before, &format!("{name}, full disk"));
+        assert_eq!(entries(&d.join(name)), ["out"], "{name}: nothing beside the folder");
+        let new = d.join(name).join("new");
+        fails_into(args, &new, &full, &["No space left on device"]);
+        assert!(!new.exists(), "{name}: a failed run creates no folder");
+        assert_eq!(entries(&d.join(name)), ["out"], "{name}: nothing beside the folder");
+    }
     std::fs::remove_dir_all(&d).unwrap();
 }

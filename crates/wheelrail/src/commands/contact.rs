@@ -831,21 +831,6 @@ fn warn_sampling(file: &CaseFile, label: &str, s: &GapSurface, np: &NormalPatch)
     warned
 }
 
-/// Deletes from `dir` the files a previous run of this command wrote
-/// ([`output::is_output_name`]) so that a reused folder holds no stale patch.
-fn remove_stale_outputs(dir: &Path) -> Result<()> {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return Ok(());
-    };
-    for e in entries.flatten() {
-        let name = e.file_name();
-        if name.to_str().is_some_and(output::is_output_name) && e.file_type().is_ok_and(|t| t.is_file()) {
-            std::fs::remove_file(e.path()).with_context(|| format!("removing the stale {}", e.path().display()))?;
-        }
-    }
-    Ok(())
-}
-
 pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     let file = CaseFile::load(path)?;
     let case = load_case(&file)?;
@@ -865,11 +850,12 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     };
     let results = solve(&case).with_context(|| file.path.display().to_string())?;
     bar.finish_and_clear();
-    let files = output::outputs(&case, &results)?;
+    let mut files = output::outputs(&case, &results)?;
+    // the maps of an earlier run with more patches go with the new set
+    files.replacing(output::is_output_name);
     let all: Vec<PatchTotals> = results.iter().map(|r| totals(&case, r)).collect();
     warn_plausibility(&file, &case, &results, &all);
     let dir = common.out_dir(&path.to_string_lossy());
-    remove_stale_outputs(&dir)?;
     files.write_and_tell(&dir, common.json)?;
     if common.json {
         if matches!(case.gap, GapKind::Profiles { .. }) {
