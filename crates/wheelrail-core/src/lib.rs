@@ -4,6 +4,7 @@
 //!
 //! | module | holds |
 //! |---|---|
+//! | [`fmt`] | numbers in messages: [`fmt::Sig`], at most 6 significant digits |
 //! | [`units`] | physical dimensions, unit names and the parsing of `"value unit"` strings into SI |
 //! | [`material`] | elastic materials and the combined constants of two bodies in contact |
 //! | [`numeric`] | scalar root finding: Illinois regula falsi with typed failures ([`numeric::illinois`], [`numeric::find_root`]), bisection, golden-section minimum |
@@ -13,6 +14,7 @@
 //! from a case file ([`units::parse_quantity`]).
 #![warn(missing_docs)]
 
+pub mod fmt;
 pub mod material;
 pub mod numeric;
 pub mod units;

@@ -8,7 +8,7 @@
 //!
 //! | module | holds |
 //! |---|---|
-//! | [`operating`] | [`Operating`] (speed, radius, direction, superelevation; cant deficiency and its inversions), [`WheelsetLoad`], sweeps of operating points ([`OperatingBase`], [`Sweep`]) |
+//! | [`operating`] | [`Operating`] (speed, radius, direction, superelevation; cant deficiency and its inversions; the [`OperatingRange`] the model admits), [`WheelsetLoad`], sweeps of operating points ([`OperatingBase`], [`Sweep`]) |
 //! | [`geometry`] | [`CurvingGeometry`]: the contact table cut into branches at the jumps, Hertz ellipses; [`TwoPoint`] at each jump |
 //! | [`equations`] | creepages (eq 5.11) and the five residuals (eqs 3.41–3.51), [`residuals`] |
 //! | [`newton`] | Newton's method: forward differences, LU, line search, bounds |
@@ -44,7 +44,10 @@ pub mod solve;
 pub use equations::{residuals, Equations, Evaluation, Scales, EQUATION_NAMES};
 pub use error::CurvingError;
 pub use geometry::{CurvingGeometry, PointGeometry, TwoPoint, WheelsetGeometry};
-pub use operating::{CurveDirection, Operating, OperatingBase, Sweep, SweepVariable, WheelsetLoad, STANDARD_GRAVITY};
+pub use operating::{
+    CurveDirection, Operating, OperatingBase, OperatingRange, OutOfRange, Sweep, SweepVariable, WheelsetLoad,
+    STANDARD_GRAVITY,
+};
 pub use patches::{ContactKey, ProfilePatches};
 pub use problem::{CurvingProblem, NewtonOptions, PatchSource, Terms, Validity};
 pub use solution::{ContactKind, ContactResult, CurvingSolution, Regime, SpinMomentSource, WheelSummary};

@@ -14,6 +14,7 @@
 //! (R derived).
 
 use serde::Serialize;
+use wheelrail_core::fmt::Sig;
 pub use wheelrail_core::units::STANDARD_GRAVITY;
 
 /// Direction of the curve, seen in the direction of travel.
@@ -90,6 +91,35 @@ impl Operating {
         }
     }
 
+    /// Checks the point against `range` on a track of gauge `gauge` \[m\]
+    /// under gravity `g` (speed, then radius, then cant deficiency).
+    pub fn check_range(&self, range: &OperatingRange, gauge: f64, g: f64) -> Result<(), OutOfRange> {
+        if self.speed > range.max_speed {
+            return Err(OutOfRange::Speed {
+                speed: self.speed,
+                max: range.max_speed,
+            });
+        }
+        let min = range.min_radius_per_gauge * gauge;
+        if self.radius < min {
+            return Err(OutOfRange::Radius {
+                radius: self.radius,
+                min,
+                per_gauge: range.min_radius_per_gauge,
+            });
+        }
+        let cant_deficiency = self.cant_deficiency(g);
+        if cant_deficiency.is_nan() || cant_deficiency.abs() >= range.max_cant_deficiency {
+            return Err(OutOfRange::CantDeficiency {
+                cant_deficiency,
+                speed: self.speed,
+                radius: self.radius,
+                max: range.max_cant_deficiency,
+            });
+        }
+        Ok(())
+    }
+
     /// Checks the fields.
     pub fn validate(&self) -> Result<(), crate::CurvingError> {
         if !(self.speed > 0.0 && self.speed.is_finite()) {
@@ -115,6 +145,88 @@ impl Operating {
         }
         Ok(())
     }
+}
+
+/// The range of operating points the steady-curving model admits; a point
+/// outside it is refused before solving ([`Operating::check_range`]). The
+/// limits and their reasons: docs/curving.md §7, "Operating range".
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct OperatingRange {
+    /// V_max \[m/s\]: 200 m/s (720 km/h), above the wheel-on-rail speed
+    /// record (574.8 km/h = 159.7 m/s, 2007); the model neglects the
+    /// gyroscopic moments and the track's dynamics, which grow with V.
+    pub max_speed: f64,
+    /// |φ_D|_max \[rad\]: 0.5, the small-angle bound of φ_SE too: a lateral
+    /// body force of half the axle load, above the overturning limit of any
+    /// vehicle and 2.5 × the largest cant deficiency operated (0.2 rad).
+    pub max_cant_deficiency: f64,
+    /// R_min / gauge [-]: 2. The curve asks the two wheels for longitudinal
+    /// creepages differing by (y_L − y_R)/R ≥ gauge/R; within the model's
+    /// validity (|ξ| ≤ 0.05, [`crate::Validity`]) the rolling-radius
+    /// difference must supply all but 0.1 of it, which below 2 gauges is
+    /// more than 0.37 of the wheel radius: no profile pair gives that (a
+    /// flange is less than 0.15 of the wheel radius high).
+    pub min_radius_per_gauge: f64,
+}
+
+impl Default for OperatingRange {
+    fn default() -> Self {
+        OperatingRange {
+            max_speed: 200.0,
+            max_cant_deficiency: 0.5,
+            min_radius_per_gauge: 2.0,
+        }
+    }
+}
+
+/// Which limit of the [`OperatingRange`] an operating point exceeds.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum OutOfRange {
+    /// V above the largest speed.
+    #[error(
+        "V = {} m/s is above {} m/s, the largest speed the steady-curving model admits (the wheel-on-rail speed record is 159.7 m/s; docs/curving.md §7)",
+        Sig(*speed),
+        Sig(*max)
+    )]
+    Speed {
+        /// V \[m/s\]
+        speed: f64,
+        /// the limit \[m/s\]
+        max: f64,
+    },
+    /// R below the smallest radius.
+    #[error(
+        "R = {} m is below {} m = {} × the track gauge, the sharpest curve the model admits: the wheels' longitudinal creepages would differ by more than 0.49, which no rolling-radius difference of a wheel takes up within the model's |ξ| ≤ 0.05 (docs/curving.md §7)",
+        Sig(*radius),
+        Sig(*min),
+        Sig(*per_gauge)
+    )]
+    Radius {
+        /// R \[m\]
+        radius: f64,
+        /// the limit \[m\]
+        min: f64,
+        /// the limit over the gauge [-]
+        per_gauge: f64,
+    },
+    /// |φ_D| above the small-angle bound.
+    #[error(
+        "the cant deficiency φ_D = V²/(R g) − φ_SE = {} rad (V = {} m/s, R = {} m) is outside |φ_D| < {} rad, the small-angle range of the model: a lateral body force of more than half the axle load, beyond the overturning limit of any vehicle (docs/curving.md §7)",
+        Sig(*cant_deficiency),
+        Sig(*speed),
+        Sig(*radius),
+        Sig(*max)
+    )]
+    CantDeficiency {
+        /// φ_D \[rad\]
+        cant_deficiency: f64,
+        /// V \[m/s\]
+        speed: f64,
+        /// R \[m\]
+        radius: f64,
+        /// the limit \[rad\]
+        max: f64,
+    },
 }
 
 /// The vertical load of the wheelset.
@@ -313,6 +425,23 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The range check: each limit on its own (standard gauge 1.435 m, so
+    /// R_min = 2.87 m), the boundary values inside, in the order speed,
+    /// radius, cant deficiency.
+    #[test]
+    fn operating_range_refuses_each_limit() {
+        let range = OperatingRange::default();
+        let at = |v: f64, r: f64| base(Some(v), Some(r), 0.0).point().check_range(&range, 1.435, 10.0);
+        assert_eq!(at(200.0, f64::INFINITY), Ok(()));
+        assert!(matches!(at(200.5, 1e9), Err(OutOfRange::Speed { .. })));
+        assert!(matches!(at(1.0, 2.86), Err(OutOfRange::Radius { .. })));
+        assert_eq!(at(1.0, 2.87), Ok(()));
+        // V²/(R g) = 0.5 exactly: outside |φ_D| < 0.5
+        assert!(matches!(at(10.0, 20.0), Err(OutOfRange::CantDeficiency { .. })));
+        assert_eq!(at(10.0, 20.1), Ok(()));
+        assert!(matches!(at(1e4, 1.0), Err(OutOfRange::Speed { .. })));
     }
 
     /// A radius sweep is equally spaced in curvature, ends included; a

@@ -398,11 +398,14 @@ fn a_run_where_no_point_converges_exits_1_and_writes_nothing() {
 
 /// Exit-status policy for a partial failure: a contact table that ends at
 /// 9 mm, inside the flange-contact shift (12.8 mm), cannot hold the
-/// wheelset on the sharper curves of the radius sweep. The run exits 0,
-/// warns about the table and about each failed point on stderr, and keeps
-/// the failed points in the output with `converged = false`, a reason and
-/// null numbers. The first point (R = 4000 ft) rests near x = 5 mm
-/// (pure rolling: Δr = 2 a r0 / R = 0.52 mm), inside the table.
+/// wheelset on the sharper curves of the radius sweep. With a minority of
+/// failed points (the sweep 4000 … 2000 ft: a free wheelset runs near its
+/// pure-rolling line, Δr = 2 a r0 / R, so x grows as R falls and passes
+/// the table's 9 mm before 2000 ft) the run exits 0, warns about the
+/// table and about each failed point on stderr, and keeps the failed
+/// points in the output with `converged = false`, a reason and null
+/// numbers. The first point (R = 4000 ft) rests near x = 5 mm (pure
+/// rolling: Δr = 2 a r0 / R = 0.52 mm), inside the table.
 #[test]
 fn a_partial_failure_exits_0_with_warnings_and_keeps_the_failed_points() {
     let d = tmp("partial");
@@ -411,7 +414,10 @@ fn a_partial_failure_exits_0_with_warnings_and_keeps_the_failed_points() {
         &d,
         "thesis_curving_radius.toml",
         6,
-        &[("shift_max = \"16 mm\"", "shift_max = \"9 mm\"")],
+        &[
+            ("shift_max = \"16 mm\"", "shift_max = \"9 mm\""),
+            ("to = \"400 ft\"", "to = \"2000 ft\""),
+        ],
     );
     let o = run(&[
         "curve",
@@ -432,6 +438,11 @@ fn a_partial_failure_exits_0_with_warnings_and_keeps_the_failed_points() {
         "the sharpest curve cannot be held"
     );
     assert_eq!(err.matches(") did not converge: ").count(), failed.len(), "{err}");
+    assert!(
+        2 * failed.len() < arr.len(),
+        "a minority of failed points: {}",
+        failed.len()
+    );
     for p in failed {
         check_point(p);
         assert!(p["x"].is_null() && p["yaw"].is_null(), "{p}");
@@ -699,5 +710,109 @@ fn failed_points_are_reported_readably() {
         .split(|c: char| !(c.is_ascii_digit() || c == '.'))
         .any(|tok| tok.split_once('.').is_some_and(|(_, frac)| frac.len() > 6));
     assert!(!long_mantissa, "{err}");
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// a_majority_of_failed_points_exits_1_and_keeps_the_output (issue #14)
+///
+/// Source: the exit-status rule (README, docs/case-files.md): `curve`
+/// exits non-zero when more than half of a sweep's points fail, with the
+/// output of the points that converged written. The table of
+/// `a_partial_failure_exits_0_with_warnings_and_keeps_the_failed_points`
+/// (ending at 9 mm, inside x_f = 12.8 mm) over the example's whole sweep
+/// 4000 … 400 ft: a free wheelset follows its pure-rolling line
+/// (Δr = 2 a r0 / R) past 9 mm on every curve sharper than about
+/// 2000 ft, so only the first of 6 points can converge. Before: exit 0.
+#[test]
+fn a_majority_of_failed_points_exits_1_and_keeps_the_output() {
+    let d = tmp("majority");
+    let out = d.join("out");
+    let path = example_variant(
+        &d,
+        "thesis_curving_radius.toml",
+        6,
+        &[("shift_max = \"16 mm\"", "shift_max = \"9 mm\"")],
+    );
+    let o = run(&[
+        "curve",
+        path.to_str().unwrap(),
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr).to_string();
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    let last = err.lines().last().unwrap_or_default();
+    assert!(
+        last.starts_with("error:") && last.contains("more than half") && last.contains(out.to_str().unwrap()),
+        "{err}"
+    );
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("the points on stdout");
+    let arr = v.as_array().unwrap();
+    assert_eq!(arr.len(), 6);
+    let failed = arr.iter().filter(|p| p["converged"] == false).count();
+    assert!(2 * failed > arr.len() && failed < arr.len(), "{failed} of 6 failed");
+    assert_eq!(arr[0]["converged"], true, "{}", arr[0]);
+    let csv = std::fs::read_to_string(out.join("curve.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|h| *h == "converged").unwrap();
+    let converged: Vec<&str> = csv.lines().skip(1).map(|l| l.split(',').nth(col).unwrap()).collect();
+    assert_eq!(converged.len(), 6, "one row per point");
+    assert_eq!(converged[0], "true", "the converged point is written");
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// operating_points_outside_the_model_are_refused (issue #14)
+///
+/// Source: the operating range of docs/curving.md §7: V ≤ 200 m/s (above
+/// the wheel-on-rail record of 159.7 m/s), R ≥ 2 × the gauge (below it
+/// the curve asks the wheels for longitudinal creepages differing by more
+/// than 0.49, beyond any rolling-radius difference within |ξ| ≤ 0.05),
+/// |φ_D| < 0.5 rad (the small-angle bound). Before: a speed sweep to
+/// 1e4 m/s or a radius sweep to 1 m on S1002/UIC60 (gauge 1.435 m) ran,
+/// exit 0 with 1 of 20 points converged. Now each is refused before
+/// solving, exit 1, naming the key that sets the offending value and the
+/// allowed range, and nothing is written.
+#[test]
+fn operating_points_outside_the_model_are_refused() {
+    let d = tmp("range");
+    let out = d.join("out");
+    for (file, subs, needles) in [
+        (
+            "speed_sweep.toml",
+            vec![
+                ("speed = \"12 m/s\"", "radius = \"500 m\""),
+                ("variable = \"radius\"", "variable = \"speed\""),
+                ("from = \"3000 m\"", "from = \"10 m/s\""),
+                ("to = \"97 m\"", "to = \"1e4 m/s\""),
+            ],
+            vec!["[curving.sweep] to", "200 m/s"],
+        ),
+        (
+            "radius_sweep.toml",
+            vec![("to = \"97 m\"", "to = \"1 m\"")],
+            vec!["[curving.sweep] to", "2.87 m", "gauge"],
+        ),
+        (
+            "fixed_speed.toml",
+            vec![("speed = \"12 m/s\"", "speed = \"300 m/s\"")],
+            vec!["[curving] speed", "200 m/s"],
+        ),
+        (
+            "cant_deficiency.toml",
+            vec![("to = \"97 m\"", "to = \"20 m\"")],
+            vec!["[curving.sweep] to", "φ_D", "< 0.5 rad"],
+        ),
+    ] {
+        let path = example_variant(&d, "mbench_curving.toml", 20, &subs);
+        let path2 = d.join(file);
+        std::fs::rename(&path, &path2).unwrap();
+        fails_with(
+            &["curve", path2.to_str().unwrap(), "--out", out.to_str().unwrap()],
+            &needles,
+        );
+        assert!(!out.exists(), "{file}: nothing may be written");
+    }
     std::fs::remove_dir_all(&d).unwrap();
 }

@@ -12,9 +12,11 @@
 //! force) and `curve_lv.svg` (L/V with the Nadal limit). `--json` prints an
 //! array, one object per point.
 //!
-//! Exit status: 1 on a bad case (nothing is written) or when no point
-//! converges; 0 otherwise, with a warning on stderr naming each point that
-//! did not converge (those rows carry `converged = false` and the reason).
+//! Exit status: 1 on a bad case or an operating point outside the model's
+//! range (nothing is written), when no point converges (nothing is
+//! written), or when more than half of the points fail ([`more_than_half_failed`];
+//! the output is written); 0 otherwise. Each point that did not converge
+//! gets a warning on stderr (its row carries `converged = false` and the reason).
 //!
 //! | file | holds |
 //! |---|---|
@@ -229,11 +231,26 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     files.write_all(&dir)?;
     if common.json {
         say(serde_json::to_string_pretty(&points)?);
-        return Ok(());
+    } else {
+        print_text(&case, &prepared, &points);
+        say(format!("wrote {} files to {}", files.into_files().len(), dir.display()));
     }
-    print_text(&case, &prepared, &points);
-    say(format!("wrote {} files to {}", files.into_files().len(), dir.display()));
+    if more_than_half_failed(failed.len(), points.len()) {
+        bail!(
+            "{}: {} of {} operating points did not converge, more than half: the sweep mostly lies where the model finds no steady state; the converged points are written to {}",
+            file.path.display(),
+            failed.len(),
+            points.len(),
+            dir.display()
+        );
+    }
     Ok(())
+}
+
+/// The exit-status rule of a run: more than half of its points failed
+/// (README, docs/case-files.md). Then `curve` exits 1, its output written.
+pub fn more_than_half_failed(failed: usize, points: usize) -> bool {
+    2 * failed > points
 }
 
 fn print_text(case: &CurveCase, prepared: &Prepared, points: &[PointOut]) {

@@ -10,7 +10,8 @@ use serde::Deserialize;
 use wheelrail_contact::creep::{ModelKind, ModelSpec};
 use wheelrail_core::{Dimension, MaterialPair, RawQuantity};
 use wheelrail_curving::{
-    CurveDirection, Operating, OperatingBase, Sweep as CurveSweep, SweepVariable, STANDARD_GRAVITY,
+    CurveDirection, Operating, OperatingBase, OperatingRange, OutOfRange, Sweep as CurveSweep, SweepVariable,
+    STANDARD_GRAVITY,
 };
 use wheelrail_geometry::Side;
 
@@ -293,7 +294,7 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
             );
         }
     }
-    Ok(CurvingInputs {
+    let inputs = CurvingInputs {
         axle_load,
         friction,
         model,
@@ -306,7 +307,37 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
         tolerance,
         max_iterations,
         jacobian_step,
-    })
+    };
+    check_operating_range(case, &inputs, gauge)?;
+    Ok(inputs)
+}
+
+/// Refuses operating points outside the range the model admits
+/// ([`OperatingRange`]: speed, radius, cant deficiency; docs/curving.md §7)
+/// before anything is solved, naming the key that sets the offending
+/// quantity: the fixed `speed` or `radius`, or the sweep end that gives it.
+/// Along a sweep V, R and φ_D are monotonic, so its two ends bound every point.
+fn check_operating_range(case: &CaseFile, c: &CurvingInputs, gauge: f64) -> Result<()> {
+    let range = OperatingRange::default();
+    let points = c.points();
+    let ends: Vec<(&str, &Operating)> = match (c.sweep, points.first(), points.last()) {
+        (None, Some(p), _) => vec![("", p)],
+        (Some(_), Some(first), Some(last)) => vec![("from", first), ("to", last)],
+        _ => Vec::new(),
+    };
+    for (end, op) in ends {
+        let Err(e) = op.check_range(&range, gauge, STANDARD_GRAVITY) else {
+            continue;
+        };
+        let key = match (c.sweep.is_some(), &e) {
+            (_, OutOfRange::Speed { .. }) if c.speed.is_some() => case.at(SECTION, "speed"),
+            (_, OutOfRange::Radius { .. }) if c.radius.is_some() => case.at(SECTION, "radius"),
+            (false, _) => case.at(SECTION, "speed / radius"),
+            (true, _) => case.at("curving.sweep", end),
+        };
+        bail!("{key}: {e}");
+    }
+    Ok(())
 }
 
 fn load_sweep(
