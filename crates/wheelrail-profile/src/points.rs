@@ -81,6 +81,45 @@ impl ProfilePoints {
     }
 }
 
+/// How far \[m\] the extreme point must stand beyond both ends for
+/// [`ProfilePoints::shape_kind`] to read a shape: 0.5 mm (the measured
+/// rail `avg_HR.BAN` stops 1.5 mm below its crown on the field side).
+pub const SHAPE_MARGIN: f64 = 0.5e-3;
+
+impl ProfilePoints {
+    /// The kind the points' shape shows, for a file that declares none: a
+    /// rail's crowned head has its highest point inside, above both ends (a
+    /// wheel's highest point is an end: the field-side chamfer or the flange
+    /// back); a wheel's flange hangs down, its lowest point (the flange tip)
+    /// inside, below both ends (a rail's lowest point is an end: the foot
+    /// of the gauge face). `None` when neither or both hold by
+    /// [`SHAPE_MARGIN`] (a flat plane, a tread without its flange).
+    ///
+    /// ```
+    /// use wheelrail_profile::{builtin, ProfileKind};
+    /// assert_eq!(builtin("S1002").unwrap().shape_kind(), Some(ProfileKind::Wheel));
+    /// assert_eq!(builtin("UIC60").unwrap().shape_kind(), Some(ProfileKind::Rail));
+    /// ```
+    pub fn shape_kind(&self) -> Option<ProfileKind> {
+        let n = self.s.len().min(self.z.len());
+        if n < 3 || self.z[..n].iter().any(|z| !z.is_finite()) {
+            return None;
+        }
+        let z = &self.z[..n];
+        let (first, last) = (z[0], z[n - 1]);
+        let inside = &z[1..n - 1];
+        let top = inside.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let bottom = inside.iter().copied().fold(f64::INFINITY, f64::min);
+        let crowned = top > first.max(last) + SHAPE_MARGIN;
+        let flanged = bottom < first.min(last) - SHAPE_MARGIN;
+        match (crowned, flanged) {
+            (true, false) => Some(ProfileKind::Rail),
+            (false, true) => Some(ProfileKind::Wheel),
+            _ => None,
+        }
+    }
+}
+
 /// Rejects a profile that declares the other kind (`kind: None` passes).
 ///
 /// ```

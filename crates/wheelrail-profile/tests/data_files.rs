@@ -191,3 +191,19 @@ fn circ_r100_curvature() {
         assert!(checked > 100);
     }
 }
+
+/// The shape rule of `ProfilePoints::shape_kind` (a crowned head: a rail; a
+/// hanging flange: a wheel) agrees with the kind every shared file
+/// declares, so a shared profile saved without its kind would be read
+/// right; the flat planes have neither shape.
+#[test]
+fn the_shape_of_every_shared_file_is_its_declared_kind() {
+    for &(file, kind, ..) in FILES {
+        let expected = if file.starts_with("flat_plane") {
+            None
+        } else {
+            Some(kind)
+        };
+        assert_eq!(load(file).shape_kind(), expected, "{file}");
+    }
+}

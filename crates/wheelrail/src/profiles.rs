@@ -30,9 +30,35 @@ pub fn load_points(spec: &str, base: &Path) -> Result<ProfilePoints> {
 
 /// Loads a profile that must be of `kind` and smooths it; also returns the
 /// points as read (before the spline's clean-up), to recognise a built-in.
+/// A file that declares no kind and has the shape of the other kind gets a
+/// warning naming `key` and saying how to label it.
 pub fn load(spec: &str, base: &Path, kind: ProfileKind, smoothing: f64, key: &str) -> Result<(Profile, ProfilePoints)> {
     let points = load_points(spec, base).with_context(|| key.to_string())?;
     expect_kind(&points, kind).with_context(|| key.to_string())?;
+    if let Some(warning) = unlabelled_kind_warning(&points, kind, key) {
+        eprintln!("warning: {warning}");
+    }
     let profile = Profile::from_points(points.clone(), smoothing).with_context(|| key.to_string())?;
     Ok((profile, points))
+}
+
+/// The warning for points that declare no kind but look like the other
+/// kind than `kind` ([`ProfilePoints::shape_kind`]), or `None`.
+pub fn unlabelled_kind_warning(points: &ProfilePoints, kind: ProfileKind, key: &str) -> Option<String> {
+    if points.kind.is_some() {
+        return None;
+    }
+    let shape = points.shape_kind().filter(|s| *s != kind)?;
+    let looks = match shape {
+        ProfileKind::Rail => "a crowned head, its highest point inside and above both ends",
+        ProfileKind::Wheel => "a flange, its lowest point inside and below both ends",
+    };
+    let section = match shape {
+        ProfileKind::Rail => "[track]",
+        ProfileKind::Wheel => "[wheelset]",
+    };
+    Some(format!(
+        "{key}: {} declares no kind and has the shape of a {shape} ({looks}), but is used as a {kind}: if it is a {shape}, give it in {section}; if it is a {kind}, add the line `# kind = {kind}` to the file (docs/profiles.md)",
+        points.name
+    ))
 }

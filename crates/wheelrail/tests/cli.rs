@@ -956,3 +956,65 @@ fn output_sets_are_whole_or_none() {
     }
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// an_unlabelled_rail_used_as_a_wheel_is_warned_about (issue #14)
+///
+/// Source: the shape of the profile (docs/profiles.md, "Kind"): a rail's
+/// crowned head has its highest point inside, above both ends; a wheel's
+/// lowest point (the flange tip) is inside, below both ends. The rail crown
+/// of examples/rail_crown_r300.csv without its `# kind = rail` line was
+/// accepted as a wheel without a word. Now a warning names the key and the
+/// file and says how to label it; once, though both wheels use it; none
+/// when the file says `# kind = wheel`, or when it is used as a rail.
+#[test]
+fn an_unlabelled_rail_used_as_a_wheel_is_warned_about() {
+    let d = tmp("unlabelled");
+    let crown = std::fs::read_to_string(repo().join("examples/rail_crown_r300.csv")).unwrap();
+    assert!(crown.contains("# kind = rail\n"));
+    std::fs::write(d.join("crown.csv"), crown.replace("# kind = rail\n", "")).unwrap();
+    std::fs::write(
+        d.join("labelled.csv"),
+        crown.replace("# kind = rail\n", "# kind = wheel\n"),
+    )
+    .unwrap();
+    let case = |wheel: &str, rail: &str| -> String {
+        format!("[wheelset]\nprofile = \"{wheel}\"\nflange_back_distance = \"1360 mm\"\nnominal_radius = \"460 mm\"\n[track]\nprofile = \"{rail}\"\ngauge = \"1435 mm\"\nrail_inclination = \"1:40\"\nprofile_is_canted = true\n")
+    };
+    let stderr = |name: &str, text: String| -> String {
+        let path = d.join(name);
+        std::fs::write(&path, text).unwrap();
+        let o = bin()
+            .current_dir(&d)
+            .args([
+                "geometry",
+                path.to_str().unwrap(),
+                "--out",
+                d.join("out").to_str().unwrap(),
+            ])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr).to_string();
+        assert!(!err.contains("panicked"), "{err}");
+        err
+    };
+    let err = stderr("as_wheel.toml", case("crown.csv", "UIC60"));
+    let warnings: Vec<&str> = err
+        .lines()
+        .filter(|l| l.starts_with("warning:") && l.contains("crown.csv"))
+        .collect();
+    assert_eq!(warnings.len(), 1, "one warning: {err}");
+    for needle in [
+        "as_wheel.toml",
+        "[wheelset] profile",
+        "rail",
+        "# kind = wheel",
+        "[track]",
+    ] {
+        assert!(warnings[0].contains(needle), "'{needle}' not in {}", warnings[0]);
+    }
+    let err = stderr("labelled.toml", case("labelled.csv", "UIC60"));
+    assert!(!err.contains("declares no kind"), "{err}");
+    let err = stderr("as_rail.toml", case("S1002", "crown.csv"));
+    assert!(!err.contains("declares no kind"), "{err}");
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -128,7 +128,12 @@ pub fn load_case(case: &CaseFile) -> Result<GeometryCase> {
     let ws_smooth = smoothing(case, "wheelset", &w.smoothing)?;
     let [(l, lk), (r, rk)] = side_specs(case, "wheelset", &w.profile, &w.left_profile, &w.right_profile)?;
     let (left_wheel, _) = crate::profiles::load(l, &dir, ProfileKind::Wheel, ws_smooth, &case.at("wheelset", lk))?;
-    let (right_wheel, _) = crate::profiles::load(r, &dir, ProfileKind::Wheel, ws_smooth, &case.at("wheelset", rk))?;
+    // one profile for both sides is read (and warned about) once
+    let right_wheel = if (r, rk) == (l, lk) {
+        left_wheel.clone()
+    } else {
+        crate::profiles::load(r, &dir, ProfileKind::Wheel, ws_smooth, &case.at("wheelset", rk))?.0
+    };
     let wheelset = Wheelset {
         left: left_wheel,
         right: right_wheel,
@@ -151,8 +156,11 @@ pub fn load_case(case: &CaseFile) -> Result<GeometryCase> {
     let tr_smooth = smoothing(case, "track", &t.smoothing)?;
     let [(l, lk), (r, rk)] = side_specs(case, "track", &t.profile, &t.left_profile, &t.right_profile)?;
     let (left_rail, left_points) = crate::profiles::load(l, &dir, ProfileKind::Rail, tr_smooth, &case.at("track", lk))?;
-    let (right_rail, right_points) =
-        crate::profiles::load(r, &dir, ProfileKind::Rail, tr_smooth, &case.at("track", rk))?;
+    let (right_rail, right_points) = if (r, rk) == (l, lk) {
+        (left_rail.clone(), left_points.clone())
+    } else {
+        crate::profiles::load(r, &dir, ProfileKind::Rail, tr_smooth, &case.at("track", rk))?
+    };
     let builtin_canted = [is_builtin_canted(&left_points), is_builtin_canted(&right_points)];
     if builtin_canted[0] != builtin_canted[1] && t.profile_is_canted.is_none() {
         bail!(
