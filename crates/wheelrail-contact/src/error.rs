@@ -1,13 +1,14 @@
 //! Typed errors of the contact kernels; each carries the offending numbers.
 
 use thiserror::Error;
+use wheelrail_core::fmt::Sig;
 
 /// Why a Hertz problem could not be solved.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum HertzError {
     /// A relative curvature is zero or negative: the gap `A x² + B y²` is not
     /// positive definite, the contact is conformal or non-Hertzian.
-    #[error("relative curvatures A = {a_curv} 1/m and B = {b_curv} 1/m must both be positive (conformal or non-Hertzian contact)")]
+    #[error("relative curvatures A = {} 1/m and B = {} 1/m must both be positive (conformal or non-Hertzian contact)", Sig(*.a_curv), Sig(*.b_curv))]
     NonPositiveCurvature {
         /// A [1/m], curvature sum in the rolling direction
         a_curv: f64,
@@ -15,13 +16,13 @@ pub enum HertzError {
         b_curv: f64,
     },
     /// The normal load is zero or negative: no contact.
-    #[error("normal load N = {normal_load} N must be positive")]
+    #[error("normal load N = {} N must be positive", Sig(*.normal_load))]
     NonPositiveLoad {
         /// N \[N\]
         normal_load: f64,
     },
     /// An input is NaN or infinite.
-    #[error("non-finite input: A = {a_curv} 1/m, B = {b_curv} 1/m, N = {normal_load} N, E* = {e_star} Pa")]
+    #[error("non-finite input: A = {} 1/m, B = {} 1/m, N = {} N, E* = {} Pa", Sig(*.a_curv), Sig(*.b_curv), Sig(*.normal_load), Sig(*.e_star))]
     NonFiniteInput {
         /// A [1/m]
         a_curv: f64,
@@ -33,13 +34,13 @@ pub enum HertzError {
         e_star: f64,
     },
     /// The contact modulus is not positive (bad material data).
-    #[error("contact modulus E* = {e_star} Pa must be positive and finite")]
+    #[error("contact modulus E* = {} Pa must be positive and finite", Sig(*.e_star))]
     InvalidModulus {
         /// E* \[Pa\]
         e_star: f64,
     },
     /// Poisson's ratio used for the subsurface stresses is outside [0, 0.5].
-    #[error("Poisson's ratio ν = {nu} must lie in [0, 0.5]")]
+    #[error("Poisson's ratio ν = {} must lie in [0, 0.5]", Sig(*.nu))]
     InvalidPoissonRatio {
         /// ν [-]
         nu: f64,
@@ -47,10 +48,8 @@ pub enum HertzError {
     /// The eccentricity equation did not converge (should not happen for
     /// valid input with B/A or A/B up to ~1e297; reported rather than hidden).
     /// All numbers are finite.
-    #[error(
-        "eccentricity equation not converged after {iterations} iterations \
-         (last iterate b/a = exp({ln_b_over_a}), residual of ln(B/A) {residual})"
-    )]
+    #[error("eccentricity equation not converged after {iterations} iterations \
+         (last iterate b/a = exp({}), residual of ln(B/A) {})", Sig(*.ln_b_over_a), Sig(*.residual))]
     NotConverged {
         /// Newton iterations done
         iterations: usize,
@@ -63,10 +62,8 @@ pub enum HertzError {
     /// The inputs are valid but the contact ellipse is outside the range of
     /// `f64`: a semi-axis or the approach overflows or underflows (e.g. E*
     /// of 1e-300 Pa). Carries the inputs, which are finite.
-    #[error(
-        "the contact ellipse for A = {a_curv} 1/m, B = {b_curv} 1/m, N = {normal_load} N, E* = {e_star} Pa \
-         is outside the range of f64 (a semi-axis or the approach overflows or underflows)"
-    )]
+    #[error("the contact ellipse for A = {} 1/m, B = {} 1/m, N = {} N, E* = {} Pa \
+         is outside the range of double-precision numbers (a semi-axis or the approach overflows or underflows)", Sig(*.a_curv), Sig(*.b_curv), Sig(*.normal_load), Sig(*.e_star))]
     OutOfRange {
         /// A [1/m]
         a_curv: f64,
@@ -83,7 +80,7 @@ pub enum HertzError {
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum KalkerError {
     /// The semi-axes are not both positive and finite.
-    #[error("semi-axes a = {a} m and b = {b} m must be positive and finite")]
+    #[error("semi-axes a = {} m and b = {} m must be positive and finite", Sig(*.a), Sig(*.b))]
     InvalidSemiAxes {
         /// a \[m\], along the rolling direction
         a: f64,
@@ -91,13 +88,13 @@ pub enum KalkerError {
         b: f64,
     },
     /// Poisson's ratio outside Kalker's range [0, 0.5].
-    #[error("Poisson's ratio ν = {nu} must lie in [0, 0.5]")]
+    #[error("Poisson's ratio ν = {} must lie in [0, 0.5]", Sig(*.nu))]
     InvalidPoissonRatio {
         /// ν [-]
         nu: f64,
     },
     /// The combined shear modulus is not positive and finite.
-    #[error("combined shear modulus G = {g} Pa must be positive and finite")]
+    #[error("combined shear modulus G = {} Pa must be positive and finite", Sig(*.g))]
     InvalidShearModulus {
         /// G \[Pa\]
         g: f64,
@@ -111,20 +108,20 @@ pub enum CreepError {
     #[error(transparent)]
     Kalker(#[from] KalkerError),
     /// The normal load is not positive and finite.
-    #[error("normal load N = {n} N must be positive and finite")]
+    #[error("normal load N = {} N must be positive and finite", Sig(*.n))]
     InvalidNormalLoad {
         /// N \[N\]
         n: f64,
     },
     /// The friction coefficient is not positive and finite.
-    #[error("friction coefficient μ = {mu} must be positive and finite")]
+    #[error("friction coefficient μ = {} must be positive and finite", Sig(*.mu))]
     InvalidFriction {
         /// μ [-]
         mu: f64,
     },
     /// A creepage is not finite or beyond the accepted range
     /// (|ξ|, |η| ≤ 1e6, |φ| ≤ 1e9 1/m).
-    #[error("creepages must be finite with |ξ|, |η| ≤ 1e6 and |φ| ≤ 1e9 1/m: ξ = {xi}, η = {eta}, φ = {phi} 1/m")]
+    #[error("creepages must be finite with |ξ|, |η| ≤ 1e6 and |φ| ≤ 1e9 1/m: ξ = {}, η = {}, φ = {} 1/m", Sig(*.xi), Sig(*.eta), Sig(*.phi))]
     InvalidCreepage {
         /// ξ [-]
         xi: f64,
@@ -134,7 +131,7 @@ pub enum CreepError {
         phi: f64,
     },
     /// A model parameter is out of its range.
-    #[error("{model}: parameter {name} = {value} is out of range ({expected})")]
+    #[error("{model}: parameter {name} = {} is out of range ({expected})", Sig(*.value))]
     InvalidParameter {
         /// the model
         model: &'static str,

@@ -26,13 +26,14 @@
 //! * M. Dowell, P. Jarratt, A modified regula falsi method for computing the
 //!   root of an equation, *BIT* 11 (1971) 168–174.
 
+use crate::fmt::Sig;
 use thiserror::Error;
 
 /// Why a root was not found.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum RootError<E = std::convert::Infallible> {
     /// `f(lo)` and `f(hi)` have the same sign (or one is not finite).
-    #[error("the root is not bracketed: f({lo:e}) = {f_lo:e} and f({hi:e}) = {f_hi:e} do not differ in sign")]
+    #[error("the root is not bracketed: f({}) = {} and f({}) = {} do not differ in sign", Sig(*.lo), Sig(*.f_lo), Sig(*.hi), Sig(*.f_hi))]
     NotBracketed {
         /// one end of the interval
         lo: f64,
@@ -44,7 +45,7 @@ pub enum RootError<E = std::convert::Infallible> {
         f_hi: f64,
     },
     /// The iteration did not satisfy the caller's test in `iterations` steps.
-    #[error("not converged in {iterations} iterations: last iterate {last:e}, residual f = {residual:e}")]
+    #[error("not converged in {iterations} iterations: last iterate {}, residual f = {}", Sig(*.last), Sig(*.residual))]
     NotConverged {
         /// iterations done
         iterations: usize,

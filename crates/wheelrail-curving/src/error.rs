@@ -2,6 +2,7 @@
 
 use wheelrail_contact::problem::ProblemError;
 use wheelrail_contact::{CreepError, HertzError};
+use wheelrail_core::fmt::Sig;
 use wheelrail_geometry::{GeometryError, Side};
 
 /// The unknowns of a regime as text, 4 significant digits, SI:
@@ -66,7 +67,7 @@ pub enum CurvingError {
         limit: f64,
     },
     /// The iteration produced a non-finite number.
-    #[error("non-finite value in {what} at iterate {iterate:?}")]
+    #[error("non-finite value in {what} at iterate {}", unknowns(iterate))]
     NonFinite {
         /// which quantity
         what: &'static str,
@@ -75,7 +76,7 @@ pub enum CurvingError {
     },
     /// The equilibrium needs a tensile contact force: the wheel lifts off
     /// (the wheelset tips over).
-    #[error("the {wheel} wheel lifts: normal force {n} N < 0")]
+    #[error("the {wheel} wheel lifts: normal force {} N < 0", Sig(*.n))]
     WheelLift {
         /// the unloaded wheel
         wheel: Side,
@@ -83,7 +84,7 @@ pub enum CurvingError {
         n: f64,
     },
     /// The regimes bounced between branches without settling.
-    #[error("no regime found after {visits} regime changes (last shift {shift} m)")]
+    #[error("no regime found after {visits} regime changes (last shift {} m)", Sig(*.shift))]
     RegimeCycle {
         /// regime changes tried
         visits: usize,
@@ -91,7 +92,7 @@ pub enum CurvingError {
         shift: f64,
     },
     /// The lateral shift left the range of the contact table.
-    #[error("lateral shift {shift} m outside the contact table [{min}, {max}] m")]
+    #[error("lateral shift {} m outside the contact table [{}, {}] m", Sig(*.shift), Sig(*.min), Sig(*.max))]
     OutOfTable {
         /// the requested shift \[m\]
         shift: f64,
@@ -102,7 +103,7 @@ pub enum CurvingError {
     },
     /// A Hertz contact could not be solved at a table row (e.g. conformal
     /// contact with `B ≤ 0`).
-    #[error("no Hertz ellipse for the {side} contact at shift {shift} m: {source}")]
+    #[error("no Hertz ellipse for the {side} contact at shift {} m: {source}", Sig(*.shift))]
     Hertz {
         /// the wheel
         side: Side,
@@ -118,7 +119,7 @@ pub enum CurvingError {
     #[error("contact geometry: {0}")]
     Geometry(#[from] GeometryError),
     /// An input is out of range.
-    #[error("invalid input {field} = {value}: {reason}")]
+    #[error("invalid input {field} = {}: {reason}", Sig(*.value))]
     InvalidInput {
         /// the field (case-file key where there is one)
         field: &'static str,
@@ -129,7 +130,7 @@ pub enum CurvingError {
     },
     /// No Hertz ellipse is known near this shift (the Hertz problem failed
     /// at a table row, e.g. conformal contact with `B ≤ 0`).
-    #[error("no Hertz ellipse for the {side} contact near shift {shift} m")]
+    #[error("no Hertz ellipse for the {side} contact near shift {} m", Sig(*.shift))]
     NoEllipse {
         /// the wheel
         side: Side,
@@ -139,10 +140,8 @@ pub enum CurvingError {
     /// No shift was found near a jump at which both contact points of the
     /// jumping wheel touch (their gaps agree to
     /// [`crate::geometry::TWO_POINT_GAP`]): the best bracket and gap.
-    #[error(
-        "no two-point contact of the {side} wheel near shift {shift} m: \
-         the gaps of its two points differ by {gap:e} m at best"
-    )]
+    #[error("no two-point contact of the {side} wheel near shift {} m: \
+         the gaps of its two points differ by {} m at best", Sig(*.shift), Sig(*.gap))]
     TwoPointNotFound {
         /// the jumping wheel
         side: Side,

@@ -1,6 +1,7 @@
 //! The one error type of this crate.
 
 use crate::side::Side;
+use wheelrail_core::fmt::Sig;
 use wheelrail_profile::ProfileKind;
 
 /// What can go wrong while placing the bodies or searching for contact.
@@ -10,7 +11,7 @@ use wheelrail_profile::ProfileKind;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum GeometryError {
     /// An input number is out of its range (not finite, not positive, ...).
-    #[error("invalid {field} = {value}: {reason}")]
+    #[error("invalid {field} = {}: {reason}", Sig(*.value))]
     InvalidInput {
         /// Name of the field, as in the input structs.
         field: &'static str,
@@ -31,7 +32,7 @@ pub enum GeometryError {
     },
     /// The wheel profile does not reach `s = 0` (the tape circle), so the
     /// rolling radius `r(s) = r0 − (z(s) − z(0))` is undefined.
-    #[error("wheel profile {name} does not reach the tape circle s = 0 (its s range is {s_min} … {s_max} m)")]
+    #[error("wheel profile {name} does not reach the tape circle s = 0 (its s range is {} … {} m)", Sig(*.s_min), Sig(*.s_max))]
     NoTapeCircle {
         /// Profile name.
         name: String,
@@ -42,9 +43,7 @@ pub enum GeometryError {
     },
     /// No part of the wheel lies above its rail at this shift: the wheelset
     /// has fallen off the track, or the inputs place the bodies apart.
-    #[error(
-        "no contact on the {side} wheel at lateral shift y = {shift} m: no part of it is above its rail (check track.gauge, wheelset.flange_back_distance and the profiles)"
-    )]
+    #[error("no contact on the {side} wheel at lateral shift y = {} m: no part of it is above its rail (check track.gauge, wheelset.flange_back_distance and the profiles)", Sig(*.shift))]
     NoContact {
         /// Lateral shift of the wheelset \[m\].
         shift: f64,
@@ -52,9 +51,7 @@ pub enum GeometryError {
         side: Side,
     },
     /// The roll angle at which both wheels touch was not found.
-    #[error(
-        "contact search at lateral shift y = {shift} m did not converge after {iterations} iterations: lift mismatch {residual} m (left − right) at roll {roll} rad; the profiles may be too rough for an interpolating spline: try a smoothing length (0.1–1 mm)"
-    )]
+    #[error("contact search at lateral shift y = {} m did not converge after {iterations} iterations: lift mismatch {} m (left − right) at roll {} rad; the profiles may be too rough for an interpolating spline: try a smoothing length (0.1–1 mm)", Sig(*.shift), Sig(*.residual), Sig(*.roll))]
     NotConverged {
         /// Lateral shift of the wheelset \[m\].
         shift: f64,
@@ -87,9 +84,7 @@ pub enum GeometryError {
     /// The nominal radius is too small for the wheel profile: somewhere the
     /// rolling radius `r(s) = r0 − (z(s) − z(0))` falls to half of `r0` or
     /// below (the wheel surface would approach the axle).
-    #[error(
-        "wheelset.nominal_radius = {nominal_radius} m is too small for {side} wheel profile {name}: its surface rises up to {height_above_tape} m above the tape circle, so the rolling radius r0 − {height_above_tape} m there is not above r0/2 (check the units of the profile and of wheelset.nominal_radius)"
-    )]
+    #[error("wheelset.nominal_radius = {} m is too small for {side} wheel profile {name}: its surface rises up to {} m above the tape circle, so the rolling radius r0 − {} m there is not above r0/2 (check the units of the profile and of wheelset.nominal_radius)", Sig(*.nominal_radius), Sig(*.height_above_tape), Sig(*.height_above_tape))]
     RadiusTooSmall {
         /// The wheel.
         side: Side,
@@ -104,8 +99,8 @@ pub enum GeometryError {
     /// The wheelset does not fit the track: no flangeway clearance, or the
     /// centred wheelset does not rest on its treads.
     #[error(
-        "the wheelset does not fit the track: {problem}; flangeway clearance {} (track.gauge {gauge} m − flange-face distance {}, from wheelset.flange_back_distance {flange_back_distance} m and the flange thicknesses {depth} m below the tape circle); check track.gauge, wheelset.flange_back_distance, wheelset.flange_back_position and the profiles",
-        metres(*.clearance), metres(*.flange_face_distance)
+        "the wheelset does not fit the track: {problem}; flangeway clearance {} (track.gauge {} m − flange-face distance {}, from wheelset.flange_back_distance {} m and the flange thicknesses {} m below the tape circle); check track.gauge, wheelset.flange_back_distance, wheelset.flange_back_position and the profiles",
+        metres(*.clearance), Sig(*.gauge), metres(*.flange_face_distance), Sig(*.flange_back_distance), Sig(*.depth)
     )]
     DoesNotFit {
         /// What is wrong.
@@ -124,7 +119,7 @@ pub enum GeometryError {
     },
     /// A non-zero yaw angle was asked for: only the vertical-plane problem
     /// (the thesis' WHRAIL, yaw = 0) is implemented.
-    #[error("yaw angle {yaw} rad is not supported yet (only 0)")]
+    #[error("yaw angle {} rad is not supported yet (only 0)", Sig(*.yaw))]
     YawNotSupported {
         /// The yaw angle asked for \[rad\].
         yaw: f64,
@@ -139,7 +134,7 @@ pub enum Misfit {
     #[error("the flanges are wider apart than the gauge")]
     NoClearance,
     /// Centred, this wheel's primary contact is on its flange (or its tip).
-    #[error("centred, the {side} wheel's contact is on its flange (contact angle {delta} rad, y_wheel {y_wheel} m)")]
+    #[error("centred, the {side} wheel's contact is on its flange (contact angle {} rad, y_wheel {} m)", Sig(*.delta), Sig(*.y_wheel))]
     FlangeContactCentred {
         /// The wheel.
         side: Side,
@@ -151,7 +146,7 @@ pub enum Misfit {
     /// Centred, this wheel's primary contact is at an end of its profile
     /// (within 1 mm): the rail is not under the tread (gauge too wide, or
     /// the wheels too close together).
-    #[error("centred, the {side} wheel touches its rail at y_wheel {y_wheel} m, the edge of its profile (s from {s_min} to {s_max} m)")]
+    #[error("centred, the {side} wheel touches its rail at y_wheel {} m, the edge of its profile (s from {} to {} m)", Sig(*.y_wheel), Sig(*.s_min), Sig(*.s_max))]
     EdgeContactCentred {
         /// The wheel.
         side: Side,
@@ -165,7 +160,7 @@ pub enum Misfit {
     /// The highest point of this rail profile (canted) is one of its end
     /// points, with the surface falling away from it: the profile has no
     /// crowned head (upside down, or only a ramp).
-    #[error("the {side} rail profile's highest point (s' {s_top} m, z' {z_top} m) is an end of the profile, not a crowned head: is the profile upside down or cut off?")]
+    #[error("the {side} rail profile's highest point (s' {} m, z' {} m) is an end of the profile, not a crowned head: is the profile upside down or cut off?", Sig(*.s_top), Sig(*.z_top))]
     RailTopAtEnd {
         /// The rail.
         side: Side,
@@ -176,7 +171,7 @@ pub enum Misfit {
     },
     /// Centred, this rail's contact is within 1 mm of an end of the rail
     /// profile: the wheel rests on the profile's cut end, not on the head.
-    #[error("centred, the {side} rail is touched at y_rail {y_rail} m, z_rail {z_rail} m, {end_distance} m from an end of its profile (not on its head)")]
+    #[error("centred, the {side} rail is touched at y_rail {} m, z_rail {} m, {} m from an end of its profile (not on its head)", Sig(*.y_rail), Sig(*.z_rail), Sig(*.end_distance))]
     RailEdgeContactCentred {
         /// The rail.
         side: Side,
@@ -193,5 +188,8 @@ pub enum Misfit {
 }
 
 fn metres(v: Option<f64>) -> String {
-    v.map_or_else(|| "undefined (no flange that deep)".to_string(), |v| format!("{v} m"))
+    v.map_or_else(
+        || "undefined (no flange that deep)".to_string(),
+        |v| format!("{} m", Sig(v)),
+    )
 }

@@ -5,6 +5,7 @@
 //! line, so that a message can point the user at the place to fix.
 
 use crate::points::ProfileKind;
+use wheelrail_core::fmt::Sig;
 
 /// What can go wrong while reading or building a profile.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -116,9 +117,7 @@ pub enum ProfileError {
     },
     /// The points do not run from the gauge/flange side to the field side
     /// (the last point has a smaller `s` than the first).
-    #[error(
-        "{name}: points must run from the gauge side to the field side (first s = {first_s} m, last s = {last_s} m)"
-    )]
+    #[error("{name}: points must run from the gauge side to the field side (first s = {} m, last s = {} m)", Sig(*.first_s), Sig(*.last_s))]
     Misordered {
         /// File or built-in name.
         name: String,
@@ -142,7 +141,8 @@ pub enum ProfileError {
     /// the profile's length (it would flatten the whole profile).
     #[error(
         "{name}: smoothing must be a length from 0 m to {max:.3e} m ({fraction} of the profile's length {length:.3e} m), \
-         got {value} m: smoothing is a length in metres (1 mm = 1e-3)",
+         got {} m: smoothing is a length in metres (1 mm = 1e-3)",
+        Sig(*.value),
         fraction = crate::profile::MAX_SMOOTHING_FRACTION
     )]
     InvalidSmoothing {

@@ -2,6 +2,7 @@
 //! carries the offending numbers.
 
 use thiserror::Error;
+use wheelrail_core::fmt::Sig;
 
 /// Why a grid, an elastic half-space or a contact problem of the exact
 /// theory could not be set up or solved.
@@ -9,10 +10,8 @@ use thiserror::Error;
 pub enum ExactError {
     /// The grid has no elements in one direction, or its extent is not a
     /// finite interval of positive length.
-    #[error(
-        "invalid grid: nx = {nx}, ny = {ny} must be ≥ 1 and x ∈ [{x_min}, {x_max}] m, \
-         y ∈ [{y_min}, {y_max}] m finite intervals of positive length"
-    )]
+    #[error("invalid grid: nx = {nx}, ny = {ny} must be ≥ 1 and x ∈ [{}, {}] m, \
+         y ∈ [{}, {}] m finite intervals of positive length", Sig(*.x_min), Sig(*.x_max), Sig(*.y_min), Sig(*.y_max))]
     InvalidGrid {
         /// elements along x
         nx: usize,
@@ -29,7 +28,7 @@ pub enum ExactError {
     },
     /// The combined shear modulus is not positive and finite, or Poisson's
     /// ratio is outside [0, 0.5].
-    #[error("invalid half-space: G = {shear_modulus} Pa must be positive and finite, ν = {poisson_ratio} in [0, 0.5]")]
+    #[error("invalid half-space: G = {} Pa must be positive and finite, ν = {} in [0, 0.5]", Sig(*.shear_modulus), Sig(*.poisson_ratio))]
     InvalidHalfSpace {
         /// G \[Pa\]
         shear_modulus: f64,
@@ -46,7 +45,7 @@ pub enum ExactError {
     },
     /// An input is NaN or infinite (`index` is the first offending element
     /// of a field, or `usize::MAX` for a scalar input).
-    #[error("non-finite input {value} at element {index}")]
+    #[error("non-finite input {} at element {index}", Sig(*.value))]
     NonFiniteInput {
         /// flat element index, `usize::MAX` for a scalar
         index: usize,
@@ -54,13 +53,13 @@ pub enum ExactError {
         value: f64,
     },
     /// The prescribed total normal load is zero or negative.
-    #[error("normal load N = {load} N must be positive")]
+    #[error("normal load N = {} N must be positive", Sig(*.load))]
     NonPositiveLoad {
         /// N \[N\]
         load: f64,
     },
     /// A solver option is out of range.
-    #[error("solver option {name} = {value} is out of range ({expected})")]
+    #[error("solver option {name} = {} is out of range ({expected})", Sig(*.value))]
     InvalidOption {
         /// the option
         name: &'static str,
@@ -71,7 +70,7 @@ pub enum ExactError {
     },
     /// The prescribed approach is not larger than the smallest gap: the
     /// bodies do not touch.
-    #[error("no contact: approach δ = {approach} m does not exceed the smallest gap min(h) = {min_gap} m")]
+    #[error("no contact: approach δ = {} m does not exceed the smallest gap min(h) = {} m", Sig(*.approach), Sig(*.min_gap))]
     NoContact {
         /// δ \[m\]
         approach: f64,
@@ -79,7 +78,7 @@ pub enum ExactError {
         min_gap: f64,
     },
     /// The iterative solver did not reach its tolerance.
-    #[error("not converged after {iterations} iterations: residual {residual} > tolerance {tolerance}")]
+    #[error("not converged after {iterations} iterations: residual {} > tolerance {}", Sig(*.residual), Sig(*.tolerance))]
     NotConverged {
         /// iterations done
         iterations: usize,
@@ -91,10 +90,8 @@ pub enum ExactError {
     /// The converged contact area touches the edge of the grid (pressure >
     /// 0 on an edge element): the potential contact area is too small and
     /// the solution is cut off there.
-    #[error(
-        "the contact area touches the grid edge: {n_edge} edge elements carry pressure, \
-         up to {p_edge_max} Pa (p_max = {p_max} Pa); enlarge the potential contact area"
-    )]
+    #[error("the contact area touches the grid edge: {n_edge} edge elements carry pressure, \
+         up to {} Pa (p_max = {} Pa); enlarge the potential contact area", Sig(*.p_edge_max), Sig(*.p_max))]
     ContactAtGridEdge {
         /// edge elements with p > 0
         n_edge: usize,

@@ -6,6 +6,7 @@
 use crate::error::HertzError;
 use crate::exact::ExactError;
 use thiserror::Error;
+use wheelrail_core::fmt::Sig;
 
 /// Why a contact problem was not solved.
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -16,10 +17,8 @@ pub enum ProblemError {
     InvalidArea(#[source] ExactError),
     /// A given potential contact area ([`super::Extent::Given`]) lies
     /// outside the lateral range of the sampled gap surface.
-    #[error(
-        "the given potential contact area y ∈ [{y_min:e}, {y_max:e}] m lies outside the sampled gap surface \
-         y ∈ [{surface_y_min:e}, {surface_y_max:e}] m"
-    )]
+    #[error("the given potential contact area y ∈ [{}, {}] m lies outside the sampled gap surface \
+         y ∈ [{}, {}] m", Sig(*.y_min), Sig(*.y_max), Sig(*.surface_y_min), Sig(*.surface_y_max))]
     GivenAreaOutsideSurface {
         /// the area's y_min \[m\]
         y_min: f64,
@@ -38,7 +37,7 @@ pub enum ProblemError {
     },
     /// The Hertz ellipse's box enlarged by `margin` does not hold the
     /// contact ([`super::Extent::Auto`] on a Hertz gap under a load).
-    #[error("{source}: the potential contact area is too small at the margin {margin}")]
+    #[error("{source}: the potential contact area is too small at the margin {}", Sig(*.margin))]
     MarginTooSmall {
         /// the margin (fraction of the half-size)
         margin: f64,
@@ -62,14 +61,14 @@ pub enum ProblemError {
     },
     /// Under a load, an approach was reached that closes no part of the gap
     /// (a gap that never falls below it, or no element in contact).
-    #[error("no contact: the gap nowhere falls below the approach {approach:e} m")]
+    #[error("no contact: the gap nowhere falls below the approach {} m", Sig(*.approach))]
     NoContact {
         /// the approach \[m\]
         approach: f64,
     },
     /// No region closes under the wheel's vertical load at any approach
     /// tried (up to `approach`).
-    #[error("no contact region closes under the wheel load {load} N (vertical approach up to {approach:e} m)")]
+    #[error("no contact region closes under the wheel load {} N (vertical approach up to {} m)", Sig(*.load), Sig(*.approach))]
     NoRegionCloses {
         /// the vertical wheel load \[N\]
         load: f64,
@@ -77,10 +76,8 @@ pub enum ProblemError {
         approach: f64,
     },
     /// The common vertical approach carrying the load was not found.
-    #[error(
-        "the vertical approach carrying the wheel load {load} N was not found in {iterations} iterations \
-         (last approach {approach:e} m carries {carried:e} N)"
-    )]
+    #[error("the vertical approach carrying the wheel load {} N was not found in {iterations} iterations \
+         (last approach {} m carries {} N)", Sig(*.load), Sig(*.approach), Sig(*.carried))]
     LoadNotFound {
         /// the vertical wheel load \[N\]
         load: f64,
@@ -107,7 +104,7 @@ pub enum ProblemError {
         source: ExactError,
     },
     /// A force target of the shift at or beyond full sliding.
-    #[error("|F| = {force} N is not below μN = {limit} N: the bodies would slide")]
+    #[error("|F| = {} N is not below μN = {} N: the bodies would slide", Sig(*.force), Sig(*.limit))]
     Sliding {
         /// |F| \[N\]
         force: f64,
@@ -115,7 +112,7 @@ pub enum ProblemError {
         limit: f64,
     },
     /// No shift up to `shift` reaches the force target.
-    #[error("no shift reaches the force {force} N (tried up to {shift:e} m)")]
+    #[error("no shift reaches the force {} N (tried up to {} m)", Sig(*.force), Sig(*.shift))]
     ForceNotReached {
         /// the force target \[N\]
         force: f64,
@@ -123,9 +120,7 @@ pub enum ProblemError {
         shift: f64,
     },
     /// The shift giving the force target was not found.
-    #[error(
-        "the shift giving the force {force} N was not found in {iterations} iterations (last force {last_force:e} N)"
-    )]
+    #[error("the shift giving the force {} N was not found in {iterations} iterations (last force {} N)", Sig(*.force), Sig(*.last_force))]
     ForceNotFound {
         /// the force target \[N\]
         force: f64,
