@@ -191,13 +191,44 @@ pub enum UnitError {
 
 /// A quantity as it stands in a case file, before conversion: a bare number
 /// (SI) or a `"value unit"` string.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(untagged)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum RawQuantity {
     /// a bare number, SI
     Number(f64),
     /// `"value unit"`
     Text(String),
+}
+
+/// What a case file holds where a quantity goes, for the message when it
+/// holds something else (a boolean, an array, a table).
+pub const QUANTITY_EXPECTED: &str = "a quantity: a number (SI) or a string \"value unit\" such as \"16.5 in\"";
+
+/// A number or a string; anything else is an error saying what a quantity
+/// is (serde's `untagged` would say "data did not match any variant of
+/// untagged enum RawQuantity").
+impl<'de> Deserialize<'de> for RawQuantity {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Quantity;
+        impl serde::de::Visitor<'_> for Quantity {
+            type Value = RawQuantity;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(QUANTITY_EXPECTED)
+            }
+            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<RawQuantity, E> {
+                Ok(RawQuantity::Number(v))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<RawQuantity, E> {
+                Ok(RawQuantity::Number(v as f64))
+            }
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<RawQuantity, E> {
+                Ok(RawQuantity::Number(v as f64))
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<RawQuantity, E> {
+                Ok(RawQuantity::Text(v.to_string()))
+            }
+        }
+        deserializer.deserialize_any(Quantity)
+    }
 }
 
 impl From<f64> for RawQuantity {

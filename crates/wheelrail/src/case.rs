@@ -9,6 +9,7 @@
 use anyhow::{bail, Context, Result};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
+use wheelrail_core::fmt::Sig;
 use wheelrail_core::{Dimension, Material, MaterialPair, RawQuantity};
 
 /// A whole case file as written.
@@ -180,8 +181,8 @@ impl CaseFile {
 
     /// Parses case-file text; `path` names it in messages and anchors relative paths.
     pub fn from_text(text: &str, path: &Path) -> Result<CaseFile> {
-        let raw: RawCase =
-            toml::from_str(text).map_err(|e| anyhow::anyhow!("{}: {}", path.display(), e.to_string().trim_end()))?;
+        let raw: RawCase = toml::from_str(text)
+            .map_err(|e| anyhow::anyhow!("{}: {}", path.display(), plain_words(e.to_string().trim_end())))?;
         Ok(CaseFile {
             path: path.to_path_buf(),
             raw,
@@ -212,7 +213,7 @@ impl CaseFile {
                 "{}: must be a positive finite {}, got {}",
                 self.at(section, key),
                 dim,
-                v
+                Sig(v)
             );
         }
         Ok(v)
@@ -255,15 +256,16 @@ impl CaseFile {
             // Any engineering solid lies between soft rubber-like 1 MPa and diamond's 1.2 TPa.
             if !(1e6..=1.5e12).contains(&e) {
                 bail!(
-                    "{}: {e:e} Pa is not the Young's modulus of a solid (expected 1 MPa … 1.5 TPa; steel 210 GPa); check the unit",
-                    self.at("materials", &format!("{name}.youngs_modulus"))
+                    "{}: {} Pa is not the Young's modulus of a solid (expected 1 MPa … 1.5 TPa; steel 210 GPa); check the unit",
+                    self.at("materials", &format!("{name}.youngs_modulus")),
+                    Sig(e)
                 );
             }
             if !(0.0..=0.5).contains(&nu) {
                 bail!(
                     "{}: Poisson's ratio must lie in [0, 0.5], got {}",
                     self.at("materials", &format!("{name}.poisson_ratio")),
-                    nu
+                    Sig(nu)
                 );
             }
             Ok(Material {
@@ -286,6 +288,36 @@ impl CaseFile {
         }
         Ok(pair)
     }
+}
+
+/// A TOML/serde message in the words of the case file rather than of the
+/// Rust types behind it: `expected usize` (a count), `expected f64`,
+/// `expected struct RawBody` (an inline table), `a sequence` (an array).
+pub fn plain_words(message: &str) -> String {
+    let mut out = message.to_string();
+    for (rust, plain) in [
+        ("expected usize", "expected a whole number ≥ 0"),
+        ("expected u64", "expected a whole number ≥ 0"),
+        ("expected u32", "expected a whole number ≥ 0"),
+        ("expected i64", "expected a whole number"),
+        ("expected f64", "expected a number"),
+        ("expected a sequence", "expected an array"),
+        ("expected a map", "expected a table"),
+        ("invalid type: sequence", "invalid type: an array"),
+        ("invalid type: map", "invalid type: a table"),
+        ("untagged enum RawQuantity", wheelrail_core::units::QUANTITY_EXPECTED),
+    ] {
+        out = out.replace(rust, plain);
+    }
+    // `expected struct RawX` (a section or an inline table such as body1 = { … })
+    while let Some(at) = out.find("expected struct ") {
+        let name_start = at + "expected struct ".len();
+        let name_len = out[name_start..]
+            .find(|c: char| !c.is_ascii_alphanumeric() && c != '_')
+            .unwrap_or(out.len() - name_start);
+        out.replace_range(at..name_start + name_len, "expected a table");
+    }
+    out
 }
 
 /// One of a few named options of a case-file key (ignoring case), or an
@@ -355,6 +387,30 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("[hertz] normal_load") && e.contains("force"), "{e}");
+    }
+
+    /// Messages of the TOML reader name no Rust type (issue #14: "expected
+    /// usize", "untagged enum RawQuantity"): a negative count, a count with
+    /// a decimal point, a boolean quantity, a number where an inline table goes.
+    #[test]
+    fn toml_messages_name_no_rust_type() {
+        for text in [
+            "[creep]\nfriction = 0.3\n[creep.sweep]\ncreepage = \"xi\"\nfrom = 0\nto = 0.01\npoints = -1\n",
+            "[creep]\nfriction = 0.3\n[creep.sweep]\ncreepage = \"xi\"\nfrom = 0\nto = 0.01\npoints = 2.5\n",
+            "[hertz]\nnormal_load = true\n",
+            "[hertz]\nnormal_load = 1\nbody1 = 5\n",
+            "[hertz]\nnormal_load = [1, 2]\n",
+            "[creep]\nfriction = 0.3\nmodels = \"linear\"\n",
+        ] {
+            let e = CaseFile::from_text(text, Path::new("t.toml"))
+                .err()
+                .unwrap_or_else(|| panic!("{text}"))
+                .to_string();
+            assert!(e.contains("t.toml") && e.contains("line"), "{e}");
+            for rust in ["usize", "f64", "struct", "enum", "Raw", "sequence"] {
+                assert!(!e.contains(rust), "'{rust}' in {e}");
+            }
+        }
     }
 
     #[test]

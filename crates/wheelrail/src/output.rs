@@ -305,6 +305,25 @@ pub fn format_number(v: f64) -> String {
     }
 }
 
+/// The text of an error and its causes, joined by ": " as anyhow's `{:#}`
+/// joins them, leaving out a cause whose text is already there: an error
+/// that shows its source in its own message and also returns it as its
+/// `source()` (`exact theory: {0}` with `#[from]`) would print it twice.
+pub fn error_text(e: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in e.chain() {
+        let part = cause.to_string();
+        if part.is_empty() || text.contains(&part) {
+            continue;
+        }
+        if !text.is_empty() {
+            text.push_str(": ");
+        }
+        text.push_str(&part);
+    }
+    text
+}
+
 /// Prints a line on stdout. A closed pipe (`wheelrail … | head`) ends the
 /// program quietly with status 0 instead of a panic.
 pub fn say(text: impl std::fmt::Display) {
@@ -379,6 +398,26 @@ mod tests {
         assert_eq!(names(&dir), ["p_1.svg", "q.csv", "r.csv"]);
         assert_eq!(std::fs::read_to_string(dir.join("p_1.svg")).unwrap(), "new");
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// A cause the message already holds is not repeated (issue #14: the
+    /// exact theory's grid-edge sentence came twice); other causes are
+    /// joined with ": ".
+    #[test]
+    fn error_text_has_no_repeated_sentence() {
+        #[derive(Debug, thiserror::Error)]
+        #[error("the contact area touches the grid edge")]
+        struct Edge;
+        #[derive(Debug, thiserror::Error)]
+        #[error("exact theory: {0}")]
+        struct Exact(#[from] Edge);
+        let e = anyhow::Error::from(Exact(Edge)).context("c.toml");
+        assert_eq!(
+            error_text(&e),
+            "c.toml: exact theory: the contact area touches the grid edge"
+        );
+        let e = anyhow::anyhow!("cause").context("middle").context("top");
+        assert_eq!(error_text(&e), "top: middle: cause");
     }
 
     #[test]

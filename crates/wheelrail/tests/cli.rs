@@ -1018,3 +1018,177 @@ fn an_unlabelled_rail_used_as_a_wheel_is_warned_about() {
     assert!(!err.contains("declares no kind"), "{err}");
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// The contract every message of a bad input meets (docs/errors.md): exit
+/// 1, no panic, the needles (the key), no number of more than 6
+/// significant digits (no run of 8 or more digits: 1e300 printed whole is
+/// 301), no Rust type name, no sentence twice, and no output folder.
+fn check_message(name: &str, args: &[String], cwd: &std::path::Path, out: &std::path::Path, needles: &[&str]) {
+    let o = bin()
+        .current_dir(cwd)
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).to_string();
+    assert_eq!(o.status.code(), Some(1), "{name}: {err}");
+    assert!(!err.contains("panicked"), "{name}: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{name}: '{n}' not in {err}");
+    }
+    let longest_digits = err
+        .split(|c: char| !c.is_ascii_digit())
+        .map(str::len)
+        .max()
+        .unwrap_or(0);
+    assert!(longest_digits < 8, "{name}: a number printed in full: {err}");
+    for rust in [
+        "usize",
+        "f64",
+        "enum",
+        "struct",
+        "RawQuantity",
+        "CreepForces",
+        "Some(",
+        "{ fx",
+        "sequence",
+    ] {
+        assert!(!err.contains(rust), "{name}: Rust's '{rust}' in {err}");
+    }
+    let error = err.lines().find(|l| l.starts_with("error:")).unwrap_or_default();
+    let parts: Vec<&str> = error
+        .split([':', ';'])
+        .map(str::trim)
+        .filter(|p| p.len() > 20)
+        .collect();
+    for (i, p) in parts.iter().enumerate() {
+        assert!(!parts[i + 1..].contains(p), "{name}: '{p}' twice in {error}");
+    }
+    assert!(!out.exists(), "{name}: nothing may be written");
+}
+
+/// messages_are_short_keyed_and_plain (issue #14)
+///
+/// Source: the message contract (README; docs/errors.md): numbers with
+/// 4–6 significant digits, the key of every failing input or solver
+/// option named, no Rust type names, no sentence repeated. Each case is one
+/// of issue #14's, with what it printed before:
+/// * hertz `normal_load = 5e-324`: N printed with 324 digits;
+/// * creep `friction = 1e300`: μ printed with 301 digits;
+/// * contact `[contact.solver] tolerance = 1e-30`: "residual
+///   0.0000000000000867… > tolerance 0.000…1", no key;
+/// * contact `[contact.solver] max_iterations = 1`: no key;
+/// * contact `[contact.profiles] max_gap = "1e-9 m"`: "no contact: the gap
+///   nowhere falls below the approach 1.6898669246283307e-4 m", no key;
+/// * curve `[curving.solver] max_iterations = 1`: no key;
+/// * hertz `normal_load = true`: "untagged enum RawQuantity";
+/// * creep `[creep.sweep] points = -1`: "expected usize";
+/// * creep `[patch] a = 1e300`: "CreepForces { fx: NaN, … }", no key;
+/// * creep `[patch] normal_load = 1e300` with the exact model: "residual inf";
+/// * creep `[creep.exact] nx = ny = 2`: the grid-edge sentence twice, no key.
+#[test]
+fn messages_are_short_keyed_and_plain() {
+    let d = tmp("messages");
+    let example = |name: &str| std::fs::read_to_string(repo().join("examples").join(name)).unwrap();
+    let replaced = |name: &str, from: &str, to: &str| -> String {
+        let text = example(name);
+        assert!(text.contains(from), "{from} not in {name}");
+        text.replacen(from, to, 1)
+    };
+    let patch = |body: &str| format!("[patch]\n{body}\n[creep]\nfriction = 0.3\nxi = 0.001\n");
+    let exact_only = replaced(
+        "thesis_ex1_creep.toml",
+        "models = [\"linear\", \"heuristic\", \"fastsim\", \"polach\"]",
+        "models = [\"exact\"]",
+    )
+    .replace("[creep.fastsim]\nnx = 50\nny = 50\n", "")
+    .replace("[creep.traction_map]\nxi = 0.002\n", "");
+    let cases: Vec<(&str, &str, String, Vec<&str>)> = vec![
+        (
+            "hertz_tiny_load",
+            "hertz",
+            replaced(
+                "thesis_ex1_hertz.toml",
+                "normal_load = \"3500 lbf\"",
+                "normal_load = 5e-324",
+            ),
+            vec!["[hertz]", "5e-324"],
+        ),
+        (
+            "creep_huge_friction",
+            "creep",
+            replaced("thesis_ex1_creep.toml", "friction = 0.65", "friction = 1e300"),
+            vec!["[creep] friction", "1e300"],
+        ),
+        (
+            "contact_tolerance",
+            "contact",
+            example("thesis_ex1_exact.toml") + "[contact.solver]\ntolerance = 1e-30\n",
+            vec!["[contact.solver] tolerance", "1e-30"],
+        ),
+        (
+            "contact_max_iterations",
+            "contact",
+            example("thesis_ex1_exact.toml") + "[contact.solver]\nmax_iterations = 1\n",
+            vec!["[contact.solver]", "max_iterations (now 1)"],
+        ),
+        (
+            "contact_max_gap",
+            "contact",
+            replaced(
+                "mbench_exact.toml",
+                "side = \"left\"\n",
+                "side = \"left\"\nmax_gap = \"1e-9 m\"\n",
+            ),
+            vec!["[contact.profiles] max_gap", "1e-9 m"],
+        ),
+        (
+            "curve_max_iterations",
+            "curve",
+            replaced("mbench_curving.toml", "points = 30", "points = 2") + "[curving.solver]\nmax_iterations = 1\n",
+            vec!["[curving.solver] max_iterations = 1"],
+        ),
+        (
+            "quantity_type",
+            "hertz",
+            replaced(
+                "thesis_ex1_hertz.toml",
+                "normal_load = \"3500 lbf\"",
+                "normal_load = true",
+            ),
+            vec!["line", "a number (SI) or a string \"value unit\""],
+        ),
+        (
+            "count_type",
+            "creep",
+            replaced("thesis_ex1_creep.toml", "points = 101", "points = -1"),
+            vec!["line", "a whole number ≥ 0"],
+        ),
+        (
+            "huge_patch",
+            "creep",
+            patch("a = 1e300\nb = \"4 mm\"\nnormal_load = \"100 kN\""),
+            vec!["[patch] a", "1e300"],
+        ),
+        (
+            "huge_patch_load",
+            "creep",
+            patch("a = \"6 mm\"\nb = \"4 mm\"\nnormal_load = 1e300") + "models = [\"exact\"]\n",
+            vec!["[patch] normal_load", "1e300"],
+        ),
+        (
+            "exact_grid",
+            "creep",
+            exact_only + "[creep.exact]\nnx = 2\nny = 2\n",
+            vec!["[creep.exact]", "2 × 2", "grid edge"],
+        ),
+    ];
+    for (name, command, text, needles) in cases {
+        let case = d.join(format!("{name}.toml"));
+        std::fs::write(&case, text).unwrap();
+        let args = [command.to_string(), case.to_str().unwrap().to_string()];
+        check_message(name, &args, &d, &d.join(format!("{name}_out")), &needles);
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -51,6 +51,7 @@ use wheelrail_contact::exact::tangential::{RigidShift, TangentialOptions};
 use wheelrail_contact::exact::{HalfSpace, NormalOptions};
 use wheelrail_contact::problem::{flange_onset_before, GapShape, ProblemOptions, TangentialProblem};
 use wheelrail_contact::{HertzGeometry, HertzSolution};
+use wheelrail_core::fmt::Sig;
 use wheelrail_core::{Dimension, MaterialPair, RawQuantity};
 use wheelrail_geometry::{gap_surfaces_for_row, ContactSolver, GapOptions, GapSurface, Side, SurfaceEnd};
 
@@ -173,6 +174,8 @@ pub enum GapKind {
         side: Side,
         /// `[contact.profiles] allow_joined_regions`
         allow_joined: bool,
+        /// `[contact.profiles] max_gap` \[m\]: where the sampled gap stops
+        max_gap: f64,
     },
 }
 
@@ -372,7 +375,8 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
                 if v.is_nan() || v <= 0.0 {
                     bail!(
                         "{}: a convex radius > 0 is expected (inf for flat), got {v} m",
-                        case.at("contact.moas_example2", key)
+                        case.at("contact.moas_example2", key),
+                        v = Sig(v)
                     );
                 }
                 Ok(v)
@@ -415,7 +419,8 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
             if !(shift.is_finite() && shift.abs() < 0.1) {
                 bail!(
                     "{}: a lateral shift within ±100 mm is expected, got {shift} m",
-                    case.at("contact.profiles", "shift")
+                    case.at("contact.profiles", "shift"),
+                    shift = Sig(shift)
                 );
             }
             let side = match p.side.trim().to_ascii_lowercase().as_str() {
@@ -474,6 +479,7 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
                     shift,
                     side,
                     allow_joined: p.allow_joined_regions.unwrap_or(false),
+                    max_gap: options.max_gap,
                 },
                 load_from_contact()?,
             )
@@ -549,7 +555,8 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
             if !(0.02..=3.0).contains(&margin) {
                 bail!(
                     "{}: expected 0.02 … 3 (a fraction of the patch's half-size), got {margin}",
-                    case.at("contact.grid", "margin")
+                    case.at("contact.grid", "margin"),
+                    margin = Sig(margin)
                 );
             }
             Extent::Auto { margin }
@@ -594,7 +601,8 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
         if mu > 5.0 {
             bail!(
                 "{}: μ = {mu} is not a friction coefficient of metals (expected 0 < μ ≤ 5)",
-                case.at("contact", "friction")
+                case.at("contact", "friction"),
+                mu = Sig(mu)
             );
         }
         Ok(mu)
@@ -614,7 +622,12 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
             let d = |key: &str, raw: &Option<RawQuantity>, dim: Dimension, limit: f64| -> Result<f64> {
                 let v = case.optional("contact", key, raw, dim, 0.0)?;
                 if !(v.is_finite() && v.abs() <= limit) {
-                    bail!("{}: {v:e} is beyond the accepted ±{limit:e}", case.at("contact", key));
+                    bail!(
+                        "{}: {v} is beyond the accepted ±{limit}",
+                        case.at("contact", key),
+                        v = Sig(v),
+                        limit = Sig(limit)
+                    );
                 }
                 Ok(v)
             };
@@ -639,7 +652,11 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
                     let q = |key: &str, raw: &Option<RawQuantity>, dim| -> Result<f64> {
                         let v = case.optional("contact", key, raw, dim, 0.0)?;
                         if !(v.is_finite() && v.abs() < 1.0) {
-                            bail!("{}: expected a small finite value, got {v:e}", case.at("contact", key));
+                            bail!(
+                                "{}: expected a small finite value, got {v}",
+                                case.at("contact", key),
+                                v = Sig(v)
+                            );
                         }
                         Ok(v)
                     };
@@ -672,8 +689,9 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
                 };
                 if !f.is_finite() || f == 0.0 {
                     bail!(
-                        "{}: a non-zero finite force is expected, got {f:e} N",
-                        case.at("contact", key)
+                        "{}: a non-zero finite force is expected, got {f} N",
+                        case.at("contact", key),
+                        f = Sig(f)
                     );
                 }
                 if let LoadSpec::Load(n) = load {
@@ -697,7 +715,8 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
             if !(t > 0.0 && t < 0.1) {
                 bail!(
                     "{}: expected 0 < tolerance < 0.1, got {t}",
-                    case.at("contact.solver", "tolerance")
+                    case.at("contact.solver", "tolerance"),
+                    t = Sig(t)
                 );
             }
             normal_options.tolerance = t;
@@ -752,9 +771,13 @@ fn warn_plausibility(file: &CaseFile, case: &ContactCase, results: &[PatchResult
         }
     }
     let mut sampling = false;
+    let max_gap = match case.gap {
+        GapKind::Profiles { max_gap, .. } => max_gap,
+        _ => f64::INFINITY,
+    };
     for r in results {
         if let (GapShape::Surface(surface), Some(np)) = (&r.spec.region.shape, &r.normal) {
-            sampling |= warn_sampling(file, &r.spec.label, surface, np);
+            sampling |= warn_sampling(file, &r.spec.label, surface, np, max_gap);
         }
     }
     let g = case.body.shear_modulus;
@@ -780,9 +803,10 @@ const MIN_SAMPLES_ACROSS: f64 = 10.0;
 /// contact (fewer than [`MIN_SAMPLES_ACROSS`] samples across it:
 /// `[contact.profiles] samples`), or truncated (the contact reaches a
 /// lateral end of the gap that is only the end of the sampling,
-/// `[contact.profiles] half_width`): both change the result without an error.
+/// `[contact.profiles] half_width`, or its gap cut below the approach,
+/// `[contact.profiles] max_gap`): each changes the result without an error.
 /// Returns whether it warned.
-fn warn_sampling(file: &CaseFile, label: &str, s: &GapSurface, np: &NormalPatch) -> bool {
+fn warn_sampling(file: &CaseFile, label: &str, s: &GapSurface, np: &NormalPatch, max_gap: f64) -> bool {
     let g = &np.grid;
     let rows: Vec<usize> = (0..g.ny)
         .filter(|&j| (0..g.nx).any(|i| np.normal.pressure[g.index(i, j)] > 0.0))
@@ -817,14 +841,27 @@ fn warn_sampling(file: &CaseFile, label: &str, s: &GapSurface, np: &NormalPatch)
         ((s_hi, s.ends[1]), (s_lo, s.ends[0]))
     };
     let tol = 1e-9 * (y_hi - y_lo);
-    let at_lo = j_lo == 0 && (y_lo - end_at_lo.0).abs() <= tol && end_at_lo.1 == SurfaceEnd::HalfWidth;
-    let at_hi = j_hi + 1 == g.ny && (y_hi - end_at_hi.0).abs() <= tol && end_at_hi.1 == SurfaceEnd::HalfWidth;
-    if at_lo || at_hi {
-        let reach = if at_lo { end_at_lo.0 } else { end_at_hi.0 };
+    let reaches = |end: SurfaceEnd| {
+        let at_lo = j_lo == 0 && (y_lo - end_at_lo.0).abs() <= tol && end_at_lo.1 == end;
+        let at_hi = j_hi + 1 == g.ny && (y_hi - end_at_hi.0).abs() <= tol && end_at_hi.1 == end;
+        (at_lo || at_hi).then_some(if at_lo { end_at_lo.0 } else { end_at_hi.0 })
+    };
+    if let Some(reach) = reaches(SurfaceEnd::HalfWidth) {
         eprintln!(
             "warning: {}: the contact of {label} reaches the end of the sampled gap ({:.3} mm from the contact point): the gap is cut off there and the pressure is too high; widen half_width (default 20 mm)",
             file.at("contact.profiles", "half_width"),
             reach.abs() * 1e3
+        );
+        warned = true;
+    }
+    // the contact closes gaps up to its approach: a cut below it truncates the patch
+    if let Some(reach) = reaches(SurfaceEnd::MaxGap) {
+        eprintln!(
+            "warning: {}: the contact of {label} reaches where the sampled gap stops ({:.3} mm from the contact point, its gap above max_gap = {} m): the gap is cut off there and the pressure is too high; raise max_gap above the approach {} m (default 1 mm)",
+            file.at("contact.profiles", "max_gap"),
+            reach.abs() * 1e3,
+            Sig(max_gap),
+            Sig(np.normal.approach)
         );
         warned = true;
     }

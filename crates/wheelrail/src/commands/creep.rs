@@ -26,6 +26,7 @@ use wheelrail_contact::creep::{
     MAX_CREEPAGE, MAX_SPIN_CREEPAGE,
 };
 use wheelrail_contact::{CreepMatrix, HertzSolution};
+use wheelrail_core::fmt::Sig;
 use wheelrail_core::{Dimension, RawQuantity};
 
 /// The models evaluated when `[creep] models` is not given (all but `exact`,
@@ -170,10 +171,23 @@ fn dimensionless(case: &CaseFile, key: &str, raw: &Option<RawQuantity>) -> Resul
 
 fn finite(case: &CaseFile, key: &str, v: f64) -> Result<f64> {
     if !v.is_finite() {
-        bail!("{}: must be a finite number, got {v}", case.at("creep", key));
+        bail!(
+            "{}: must be a finite number, got {v}",
+            case.at("creep", key),
+            v = Sig(v)
+        );
     }
     Ok(v)
 }
+
+/// The semi-axes a `[patch]` may have \[m\]: wheel/rail patches are a few
+/// millimetres; beyond these bounds c³ and c⁴ of the creep coefficients
+/// run out of `f64` long before (a = 1e300 m gave NaN forces).
+const PATCH_SEMI_AXES: (f64, f64) = (1e-6, 1.0);
+
+/// The smallest mean pressure N/(πab) of a `[patch]` \[Pa\]: below it the
+/// exact theory's solver loses its scale (N = 1e-300 N gave "residual inf").
+const PATCH_MIN_PRESSURE: f64 = 1.0;
 
 /// Reads and validates `[creep]` with its patch (`[hertz]` or `[patch]`).
 pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
@@ -214,6 +228,31 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
             let a = case.positive("patch", "a", &p.a, Dimension::Length)?;
             let b = case.positive("patch", "b", &p.b, Dimension::Length)?;
             let n = case.positive("patch", "normal_load", &p.normal_load, Dimension::Force)?;
+            for (key, v) in [("a", a), ("b", b)] {
+                if !(PATCH_SEMI_AXES.0..=PATCH_SEMI_AXES.1).contains(&v) {
+                    bail!(
+                        "{}: a semi-axis of {} m is not a wheel/rail contact patch's (a few millimetres; accepted {} … {} m): check the unit",
+                        case.at("patch", key),
+                        Sig(v),
+                        Sig(PATCH_SEMI_AXES.0),
+                        Sig(PATCH_SEMI_AXES.1)
+                    );
+                }
+            }
+            let g = materials.combined_shear_modulus();
+            let p_mean = n / (std::f64::consts::PI * a * b);
+            if !(PATCH_MIN_PRESSURE..=g).contains(&p_mean) {
+                bail!(
+                    "{}: N = {} N on the patch {} × {} m is a mean pressure of {} Pa, outside {} Pa … G = {} Pa (above G no small-strain elastic contact; below, no force a creep model resolves)",
+                    case.at("patch", "normal_load"),
+                    Sig(n),
+                    Sig(a),
+                    Sig(b),
+                    Sig(p_mean),
+                    Sig(PATCH_MIN_PRESSURE),
+                    Sig(g)
+                );
+            }
             let patch = EllipticPatch::new(
                 a,
                 b,
@@ -229,7 +268,8 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
     if friction > 5.0 {
         bail!(
             "{}: μ = {friction} is not a friction coefficient of metals (expected 0 < μ ≤ 5; dry wheel/rail 0.3–0.6)",
-            case.at("creep", "friction")
+            case.at("creep", "friction"),
+            friction = Sig(friction)
         );
     }
     let phi = case.optional("creep", "phi", &c.phi, Dimension::InverseLength, 0.0)?;
@@ -262,7 +302,9 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
             if !(from.is_finite() && to.is_finite()) || from == to {
                 bail!(
                     "{}: need two different finite ends, got {from} and {to}",
-                    case.at("creep.sweep", "from / to")
+                    case.at("creep.sweep", "from / to"),
+                    from = Sig(from),
+                    to = Sig(to)
                 );
             }
             let points = s.points.unwrap_or(101);
@@ -329,15 +371,22 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
         for (key, v) in [("from", s.from), ("to", s.to)] {
             if v.abs() > limit {
                 bail!(
-                    "{}: {v:e} is beyond the accepted ±{limit:e}",
-                    case.at("creep.sweep", key)
+                    "{}: {v} is beyond the accepted ±{limit}",
+                    case.at("creep.sweep", key),
+                    v = Sig(v),
+                    limit = Sig(limit)
                 );
             }
         }
     }
     let check = |section: &str, key: &str, v: f64, limit: f64| -> Result<()> {
         if v.abs() > limit {
-            bail!("{}: {v:e} is beyond the accepted ±{limit:e}", case.at(section, key));
+            bail!(
+                "{}: {v} is beyond the accepted ±{limit}",
+                case.at(section, key),
+                v = Sig(v),
+                limit = Sig(limit)
+            );
         }
         Ok(())
     };
@@ -379,7 +428,8 @@ pub fn load_case(case: &CaseFile) -> Result<CreepCase> {
                 if !v.is_finite() {
                     bail!(
                         "{}: must be a finite number, got {v}",
-                        case.at("creep.traction_map", key)
+                        case.at("creep.traction_map", key),
+                        v = Sig(v)
                     );
                 }
                 check("creep.traction_map", key, v, limit)?;
@@ -495,18 +545,37 @@ impl CreepCase {
         let mut out = Vec::new();
         for m in &self.models {
             for c in self.creepages() {
-                let f = m
-                    .forces(&self.input(c))
-                    .with_context(|| format!("{} model at ξ = {}, η = {}, φ = {} 1/m", m.name(), c.xi, c.eta, c.phi))?;
+                let f = m.forces(&self.input(c)).with_context(|| {
+                    // the exact theory's failures (grid edge, convergence) depend on its keys
+                    let grid = if m.name() == "exact" {
+                        format!(
+                            " on its [creep.exact] grid nx × ny = {} × {}, margin = {}",
+                            self.exact.grid.nx,
+                            self.exact.grid.ny,
+                            Sig(self.exact.margin)
+                        )
+                    } else {
+                        String::new()
+                    };
+                    format!(
+                        "{} model at ξ = {}, η = {}, φ = {} 1/m{grid}",
+                        m.name(),
+                        Sig(c.xi),
+                        Sig(c.eta),
+                        Sig(c.phi)
+                    )
+                })?;
                 let finite = f.fx.is_finite() && f.fy.is_finite() && f.mz.is_none_or(f64::is_finite);
                 if !finite {
                     bail!(
-                        "{} model at ξ = {}, η = {}, φ = {} 1/m gave a non-finite force ({:?})",
+                        "{} model at ξ = {}, η = {}, φ = {} 1/m gave a non-finite force (Fx = {} N, Fy = {} N, Mz = {})",
                         m.name(),
-                        c.xi,
-                        c.eta,
-                        c.phi,
-                        f
+                        Sig(c.xi),
+                        Sig(c.eta),
+                        Sig(c.phi),
+                        Sig(f.fx),
+                        Sig(f.fy),
+                        f.mz.map_or_else(|| "none".to_string(), |v| format!("{} N·m", Sig(v)))
                     );
                 }
                 // + 0.0 turns an exact −0 into 0, so a zero force prints without a sign

@@ -44,6 +44,7 @@ use std::path::Path;
 use wheelrail_contact::creep::{CreepModel, ExactSpec, ModelSpec};
 use wheelrail_contact::exact::NormalOptions;
 use wheelrail_contact::problem::ProblemOptions;
+use wheelrail_core::fmt::Sig;
 use wheelrail_curving::{
     CurvingError, CurvingGeometry, CurvingProblem, CurvingSolution, NewtonOptions, Operating, PatchSource,
     ProfilePatches, Terms, Validity, WheelsetLoad,
@@ -189,6 +190,19 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     bar.finish_and_clear();
     let points: Vec<PointOut> = results.iter().map(|(op, r)| point_out(op, r)).collect();
     let failed: Vec<&PointOut> = points.iter().filter(|p| !p.converged).collect();
+    // the solver options that bound a Newton run that ran out, by key
+    let newton_hint = if results
+        .iter()
+        .any(|(_, r)| matches!(r, Err(CurvingError::NotConverged { .. })))
+    {
+        format!(
+            "; Newton's method is bounded by [curving.solver] max_iterations = {} per regime attempt and tolerance = {} (the step of the scaled unknowns)",
+            prepared.newton.max_iterations,
+            Sig(prepared.newton.step_tolerance)
+        )
+    } else {
+        String::new()
+    };
     if failed.len() == points.len() {
         for p in failed.iter().take(5) {
             eprintln!(
@@ -199,7 +213,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
             );
         }
         bail!(
-            "{}: no operating point converged ({} tried); nothing written",
+            "{}: no operating point converged ({} tried); nothing written{newton_hint}",
             file.path.display(),
             points.len()
         );
@@ -237,7 +251,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     }
     if more_than_half_failed(failed.len(), points.len()) {
         bail!(
-            "{}: {} of {} operating points did not converge, more than half: the sweep mostly lies where the model finds no steady state; the converged points are written to {}",
+            "{}: {} of {} operating points did not converge, more than half: the sweep mostly lies where the model finds no steady state; the converged points are written to {}{newton_hint}",
             file.path.display(),
             failed.len(),
             points.len(),

@@ -6,6 +6,7 @@ use crate::plot::{stacked_svg, Panel, Series};
 use crate::CommonArgs;
 use anyhow::{bail, Context, Result};
 use std::path::Path;
+use wheelrail_core::fmt::Sig;
 use wheelrail_core::{Dimension, RawQuantity};
 use wheelrail_geometry::{
     contact_table, ContactRow, ContactSolver, ContactTable, Fit, SearchOptions, Side, TableOptions, Track, Wheelset,
@@ -106,7 +107,8 @@ fn smoothing(case: &CaseFile, section: &str, raw: &Option<RawQuantity>) -> Resul
     if !v.is_finite() || v < 0.0 {
         bail!(
             "{}: the smoothing length must be finite and ≥ 0 (docs/profiles.md), got {v} m",
-            case.at(section, "smoothing")
+            case.at(section, "smoothing"),
+            v = Sig(v)
         );
     }
     Ok(v)

@@ -8,7 +8,7 @@ use crate::CommonArgs;
 use anyhow::{bail, Context, Result};
 use serde::Serialize;
 use std::path::Path;
-use wheelrail_contact::{CreepMatrix, HertzGeometry, HertzSolution, KalkerCoefficients};
+use wheelrail_contact::{CreepMatrix, HertzError, HertzGeometry, HertzSolution, KalkerCoefficients};
 use wheelrail_core::{Dimension, MaterialPair};
 
 /// A validated `[hertz]` case in SI.
@@ -181,7 +181,15 @@ fn finite(out: &HertzOut) -> Result<()> {
 pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     let case = CaseFile::load(path)?;
     let hertz_case = load_case(&case)?;
-    let out = solve(&hertz_case).with_context(|| case.at("hertz", hertz_case.geometry_keys))?;
+    let out = solve(&hertz_case).map_err(|e| {
+        // an ellipse out of range comes from the load as much as from the radii
+        let keys = if matches!(e.downcast_ref(), Some(HertzError::OutOfRange { .. })) {
+            format!("normal_load, {}", hertz_case.geometry_keys)
+        } else {
+            hertz_case.geometry_keys.to_string()
+        };
+        e.context(case.at("hertz", &keys))
+    })?;
     finite(&out).with_context(|| case.at("hertz", "normal_load"))?;
     let g = out.kalker.g_modulus;
     if out.hertz.p0 > PLAUSIBLE_PRESSURE_RATIO * g {

@@ -6,6 +6,7 @@ use crate::CommonArgs;
 use anyhow::{bail, Result};
 use serde::Serialize;
 use std::path::Path;
+use wheelrail_core::fmt::Sig;
 use wheelrail_profile::{Profile, ProfileKind};
 
 /// Sampling step of the smoothed curve in outputs \[m\].
@@ -35,7 +36,10 @@ struct Summary {
 
 pub fn run(spec: &str, smoothing: f64, common: &CommonArgs) -> Result<()> {
     if !smoothing.is_finite() || smoothing < 0.0 {
-        bail!("--smoothing must be a finite length ≥ 0, got {smoothing} m");
+        bail!(
+            "--smoothing must be a finite length ≥ 0, got {smoothing} m",
+            smoothing = Sig(smoothing)
+        );
     }
     let points = crate::profiles::load_points(spec, Path::new("."))?;
     let profile = Profile::from_points(points, smoothing)?;

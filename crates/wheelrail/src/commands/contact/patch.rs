@@ -7,9 +7,12 @@ use crate::commands::geometry;
 use anyhow::{anyhow, bail, Result};
 use serde::Serialize;
 use wheelrail_contact::exact::tangential::{RigidShift, TangentialSolution};
+use wheelrail_contact::exact::ExactError;
 use wheelrail_contact::problem::{
     share_load, solve_tangential, solve_wheel, surface_region, CutContact, GapShape, ProblemError, Region, VerticalLoad,
 };
+use wheelrail_core::fmt::Sig;
+use wheelrail_geometry::GapOptions;
 
 pub use wheelrail_contact::problem::NormalPatch;
 
@@ -121,13 +124,13 @@ fn explain(case: &ContactCase, specs: &[PatchSpec], e: ProblemError) -> anyhow::
             surface_y_min,
             surface_y_max,
         } => anyhow!(
-            "the given [contact.grid] y_min … y_max [{y_min}, {y_max}] m lies outside the sampled gap surface [{surface_y_min}, {surface_y_max}] m"
+            "the given [contact.grid] y_min … y_max [{y_min}, {y_max}] m lies outside the sampled gap surface [{surface_y_min}, {surface_y_max}] m", y_min = Sig(y_min), y_max = Sig(y_max), surface_y_min = Sig(surface_y_min), surface_y_max = Sig(surface_y_max)
         ),
         ProblemError::GivenAreaTooSmall { .. } => anyhow!(
             "the contact area touches the grid edge: {EDGE_HINT}; widen [contact.grid] x_min … y_max (or drop them for the automatic extent)"
         ),
         ProblemError::MarginTooSmall { margin, source } => {
-            anyhow!("{source}: {EDGE_HINT}; raise [contact.grid] margin (now {margin})")
+            anyhow!("{source}: {EDGE_HINT}; raise [contact.grid] margin (now {margin})", margin = Sig(margin))
         }
         ProblemError::AreaNotFound { enlargements } => {
             anyhow!("{EDGE_HINT} after {enlargements} enlargements; set [contact.grid] x_min … y_max")
@@ -148,11 +151,51 @@ fn explain(case: &ContactCase, specs: &[PatchSpec], e: ProblemError) -> anyhow::
             approach,
             elements_at_cut
         ),
+        ProblemError::Normal(e @ ExactError::NotConverged { .. }) => not_converged(case, "normal", &e),
+        ProblemError::Tangential {
+            problem,
+            source: e @ ExactError::NotConverged { .. },
+        } => not_converged(case, problem, &e),
+        e @ (ProblemError::NoContact { .. } | ProblemError::NoRegionCloses { .. }) if lowered_max_gap(case).is_some() => {
+            anyhow!(
+                "[contact.profiles] max_gap: {e}: the gap is sampled only where it is below max_gap = {} m, less than the approach the load needs (default {} m, several times a wheel's approach)",
+                Sig(lowered_max_gap(case).unwrap_or_default()),
+                Sig(GapOptions::default().max_gap)
+            )
+        }
         e @ (ProblemError::NoRegionCloses { .. } | ProblemError::LoadNotFound { .. }) => {
             anyhow!("{}: {e}", load_key(case))
         }
         e => anyhow!(e),
     }
+}
+
+/// `[contact.profiles] max_gap` \[m\] where it is below its default.
+fn lowered_max_gap(case: &ContactCase) -> Option<f64> {
+    match case.gap {
+        GapKind::Profiles { max_gap, .. } if max_gap < GapOptions::default().max_gap => Some(max_gap),
+        _ => None,
+    }
+}
+
+/// A solver that did not converge, told naming the `[contact.solver]` keys
+/// that bound it, with their values.
+fn not_converged(case: &ContactCase, problem: &str, e: &ExactError) -> anyhow::Error {
+    let (tolerance, iterations) = if problem == "normal" {
+        (case.normal_options.tolerance, case.normal_options.max_iterations)
+    } else {
+        (case.tangential_options.tolerance, case.tangential_options.max_newton)
+    };
+    // measured: the normal solver's residual stalls at 5e-14 … 9e-14 (Example #1, S1002/UIC60)
+    let rounding = if tolerance < 1e-12 {
+        "; double-precision rounding stops the residual near 1e-13, so a smaller tolerance cannot be met"
+    } else {
+        ""
+    };
+    anyhow!(
+        "[contact.solver] tolerance / max_iterations: the {problem} problem: {e}; raise max_iterations (now {iterations}) or loosen tolerance (now {}){rounding}",
+        Sig(tolerance)
+    )
 }
 
 /// The key that sets the load or approach.
@@ -199,7 +242,7 @@ pub fn solve(case: &ContactCase) -> Result<Vec<PatchResult>> {
     for (spec, (normal, cut)) in specs.into_iter().zip(solved) {
         let (tangential, shift) = match (&normal, &tangential) {
             (Some(p), Some(t)) if p.normal.n_contact > 0 => {
-                let r = solve_tangential(p, t, &case.tangential_options).map_err(|e| anyhow!(e))?;
+                let r = solve_tangential(p, t, &case.tangential_options).map_err(|e| explain(case, &[], e))?;
                 (Some(r.solution), r.shift)
             }
             _ => (None, None),

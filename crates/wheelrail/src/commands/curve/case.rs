@@ -8,6 +8,7 @@ use crate::models::{RawExact, RawFastsim, RawModels, RawPolach, Use};
 use anyhow::{bail, Result};
 use serde::Deserialize;
 use wheelrail_contact::creep::{ModelKind, ModelSpec};
+use wheelrail_core::fmt::Sig;
 use wheelrail_core::{Dimension, MaterialPair, RawQuantity};
 use wheelrail_curving::{
     CurveDirection, Operating, OperatingBase, OperatingRange, OutOfRange, Sweep as CurveSweep, SweepVariable,
@@ -141,7 +142,8 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
     if friction > 5.0 {
         bail!(
             "{}: μ = {friction} is not a friction coefficient of metals (expected 0 < μ ≤ 5; dry wheel/rail 0.3–0.6)",
-            case.at(SECTION, "friction")
+            case.at(SECTION, "friction"),
+            friction = Sig(friction)
         );
     }
     let kinds: Vec<(&str, ModelKind)> = ModelKind::ALL.iter().map(|k| (k.name(), *k)).collect();
@@ -176,7 +178,9 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
             if !h.is_finite() || h.abs() >= base {
                 bail!(
                     "{}: a cant of {h} m over a base of {base} m is not possible (|h| < base)",
-                    case.at(SECTION, "cant")
+                    case.at(SECTION, "cant"),
+                    h = Sig(h),
+                    base = Sig(base)
                 );
             }
             (h / base).asin()
@@ -194,7 +198,8 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
     if superelevation.abs() >= 0.5 {
         bail!(
             "{}: {superelevation} rad is not a small superelevation angle (|φ_SE| < 0.5 rad)",
-            case.at(SECTION, "superelevation")
+            case.at(SECTION, "superelevation"),
+            superelevation = Sig(superelevation)
         );
     }
     let speed = match &c.speed {
@@ -208,7 +213,8 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
             if v.is_nan() || v <= 0.0 {
                 bail!(
                     "{}: the curve radius must be positive (inf for tangent track), got {v} m",
-                    case.at(SECTION, "radius")
+                    case.at(SECTION, "radius"),
+                    v = Sig(v)
                 );
             }
             Some(v)
@@ -272,7 +278,8 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
         if !(t > 0.0 && t < 1e-2) {
             bail!(
                 "{}: expected 0 < tolerance < 1e-2 (the ∞-norm of the Newton step of the scaled unknowns), got {t}",
-                case.at("curving.solver", "tolerance")
+                case.at("curving.solver", "tolerance"),
+                t = Sig(t)
             );
         }
     }
@@ -290,7 +297,8 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
         if !(h > 0.0 && h < 0.1) {
             bail!(
                 "{}: expected 0 < c < 0.1 (relative forward-difference step, Moas eq 5.10), got {h}",
-                case.at("curving.solver", "jacobian_step")
+                case.at("curving.solver", "jacobian_step"),
+                h = Sig(h)
             );
         }
     }
@@ -380,7 +388,9 @@ fn load_sweep(
     if from == to {
         bail!(
             "{}: need two different ends, got {from} and {to}",
-            case.at(sec, "from / to")
+            case.at(sec, "from / to"),
+            from = Sig(from),
+            to = Sig(to)
         );
     }
     match variable {
@@ -411,7 +421,8 @@ fn load_sweep(
                 if v.abs() >= 0.5 {
                     bail!(
                         "{}: {v} rad is not a small cant deficiency (|φ_D| < 0.5 rad)",
-                        case.at(sec, key)
+                        case.at(sec, key),
+                        v = Sig(v)
                     );
                 }
             }
@@ -430,7 +441,7 @@ fn load_sweep(
                         if v + superelevation <= 0.0 {
                             bail!(
                                 "{}: φ_D = {v} rad with φ_SE = {superelevation} rad needs V²/(Rg) = φ_D + φ_SE ≤ 0: no curve radius gives it at a fixed speed",
-                                case.at(sec, key)
+                                case.at(sec, key), v = Sig(v), superelevation = Sig(superelevation)
                             );
                         }
                     }
@@ -447,7 +458,7 @@ fn load_sweep(
                             bail!(
                                 "{}: φ_D = {v} rad is below −φ_SE = {} rad: that would need V² < 0",
                                 case.at(sec, key),
-                                -superelevation
+                                Sig(-superelevation), v = Sig(v)
                             );
                         }
                     }
