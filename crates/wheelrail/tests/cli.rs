@@ -1192,3 +1192,102 @@ fn messages_are_short_keyed_and_plain() {
     }
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// every_class_of_bad_input_exits_1_naming_its_key (docs/errors.md)
+///
+/// Source: docs/errors.md, one case per class of bad input it lists (the
+/// classes of messages_are_short_keyed_and_plain, the curving range and
+/// the output failures are in their own tests): each exits 1, names the
+/// file and what to change, meets the message contract of
+/// `check_message` and writes no output folder. The command line itself
+/// is clap's: a missing argument exits 2.
+#[test]
+fn every_class_of_bad_input_exits_1_naming_its_key() {
+    let d = tmp("classes");
+    let hertz = "[hertz]\nnormal_load = \"3500 lbf\"\nbody1 = { radius_rolling = \"16.5 in\", radius_lateral = \"inf\" }\nbody2 = { radius_rolling = \"inf\", radius_lateral = \"10 in\" }\n";
+    let with_load = |load: &str| hertz.replace("normal_load = \"3500 lbf\"", &format!("normal_load = {load}"));
+    let wheelset = "[wheelset]\nprofile = \"S1002\"\nflange_back_distance = \"1360 mm\"\nnominal_radius = \"460 mm\"\n";
+    let track =
+        "[track]\nprofile = \"UIC60\"\ngauge = \"1435 mm\"\nrail_inclination = \"1:40\"\nprofile_is_canted = true\n";
+    std::fs::write(
+        d.join("bad_rail.csv"),
+        "# kind = rail\n-30, -2\n-10, -0.2\n0, 0\n10, -0.2x\n30, -2\n",
+    )
+    .unwrap();
+    let cases: Vec<(&str, &str, String, Vec<&str>)> = vec![
+        ("unknown_key", "hertz", "[hertz]\nnormal_lod = 1\n".into(), vec!["line 2", "normal_lod", "normal_load"]),
+        ("syntax", "hertz", "[hertz]\nnormal_load = \n".into(), vec!["line 2"]),
+        ("wrong_dimension", "hertz", with_load("\"3500 mm\""), vec!["[hertz] normal_load", "a force [N] was expected"]),
+        ("unknown_unit", "hertz", with_load("\"3500 lbs\""), vec!["[hertz] normal_load", "'lbs'", "lbf"]),
+        ("out_of_range", "hertz", with_load("-5"), vec!["[hertz] normal_load", "positive", "-5"]),
+        (
+            "implausible_material",
+            "hertz",
+            format!("[materials]\nwheel = {{ youngs_modulus = \"210 Pa\" }}\n{hertz}"),
+            vec!["[materials] wheel.youngs_modulus", "check the unit"],
+        ),
+        (
+            "unknown_name",
+            "creep",
+            format!("{hertz}[creep]\nfriction = 0.3\nmodels = [\"fastsm\"]\n"),
+            vec!["[creep] models[0]", "fastsm", "fastsim"],
+        ),
+        (
+            "ignored_section",
+            "creep",
+            format!("{hertz}[creep]\nfriction = 0.3\nmodels = [\"linear\"]\n[creep.polach]\nk_a = 0.5\n"),
+            vec!["[creep.polach]", "ignored"],
+        ),
+        ("missing_section", "hertz", "title = \"x\"\n".into(), vec!["no [hertz] section"]),
+        (
+            "missing_profile",
+            "geometry",
+            format!("{}{track}", wheelset.replace("\"S1002\"", "\"nothere.prw\"")),
+            vec!["[wheelset] profile", "nothere.prw", "built-in"],
+        ),
+        (
+            "bad_profile_file",
+            "geometry",
+            format!("{wheelset}[track]\nprofile = \"bad_rail.csv\"\ngauge = \"1435 mm\"\n"),
+            vec!["[track] profile", "bad_rail.csv, line 5", "-0.2x"],
+        ),
+        (
+            "wrong_kind",
+            "geometry",
+            format!("{wheelset}[track]\nprofile = \"S1002\"\ngauge = \"1435 mm\"\n"),
+            vec!["[track] profile", "expected a rail profile"],
+        ),
+        (
+            "does_not_fit",
+            "geometry",
+            format!("{}{track}", wheelset.replace("1360 mm", "1420 mm")),
+            vec!["does not fit", "wheelset.flange_back_distance", "track.gauge"],
+        ),
+        (
+            "beyond_a_limit",
+            "creep",
+            format!("{hertz}[creep]\nfriction = 0.3\nxi = 1e308\n"),
+            vec!["[creep] xi", "1e308", "±1e6"],
+        ),
+        ("result_overflow", "hertz", with_load("1e300"), vec!["[hertz] normal_load", "overflows"]),
+        (
+            "outside_the_table",
+            "contact",
+            format!("{wheelset}{track}[contact]\ngap = \"profiles\"\nnormal_load = \"80 kN\"\n[contact.profiles]\nshift = \"30 mm\"\nside = \"left\"\n"),
+            vec!["[contact.profiles] shift", "[geometry] shift_min … shift_max"],
+        ),
+    ];
+    for (name, command, text, needles) in cases {
+        let case = d.join(format!("{name}.toml"));
+        std::fs::write(&case, text).unwrap();
+        let mut needles = needles;
+        let file = format!("{name}.toml");
+        needles.push(&file);
+        let args = [command.to_string(), case.to_str().unwrap().to_string()];
+        check_message(name, &args, &d, &d.join(format!("{name}_out")), &needles);
+    }
+    let o = bin().current_dir(&d).args(["hertz"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(2), "a malformed command line");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("Usage"));
+    std::fs::remove_dir_all(&d).unwrap();
+}

@@ -770,9 +770,11 @@ fn flange_onset_warning_agrees_with_the_geometry_table() {
 /// `mbench_exact.toml`): with `samples = 3` the gap is known every 20 mm,
 /// less than one sample across the contact (p_max 4.1 GPa against 0.9 GPa),
 /// and with `half_width = "0.1 mm"` the gap ends 0.1 mm from the contact
-/// point (p_max 101 GPa, blamed on `normal_load` before). Each now warns
-/// naming its key, and the pressure is not blamed on the load; the shipped
-/// example warns about neither.
+/// point (p_max 101 GPa, blamed on `normal_load` before); with
+/// `max_gap = "1e-6 m"` the gap is cut where it exceeds 1 µm, far below the
+/// approach of about 0.1 mm (p_max 8.2 GPa, blamed on `normal_load` before).
+/// Each now warns naming its key, and the pressure is not blamed on the
+/// load; the shipped example warns about none.
 #[test]
 fn coarse_or_truncated_gap_is_warned_about() {
     let d = tmp("sampling");
@@ -782,6 +784,7 @@ fn coarse_or_truncated_gap_is_warned_about() {
     for (extra, key) in [
         ("samples = 3", "[contact.profiles] samples"),
         ("half_width = \"0.1 mm\"", "[contact.profiles] half_width"),
+        ("max_gap = \"1e-6 m\"", "[contact.profiles] max_gap"),
         ("", ""),
     ] {
         let case = d.join("case.toml");
@@ -794,7 +797,10 @@ fn coarse_or_truncated_gap_is_warned_about() {
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(o.status.success(), "{extra}: {err}");
         if key.is_empty() {
-            assert!(!err.contains("samples") && !err.contains("half_width"), "{err}");
+            assert!(
+                !err.contains("samples") && !err.contains("half_width") && !err.contains("max_gap"),
+                "{err}"
+            );
         } else {
             assert!(err.contains("warning") && err.contains(key), "{extra}: {err}");
             assert!(
