@@ -116,7 +116,7 @@ pub fn panel_svg(panel: &Panel, width: u32, height: u32) -> Result<String> {
 }
 
 fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>, panel: &Panel) -> Result<()> {
-    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("plot: {e:?}");
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("plot: {e}");
     let xs = range(panel.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
     let ys = range(panel.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
     let mut chart = ChartBuilder::on(area)
@@ -338,7 +338,7 @@ pub fn traction_map_svg(field: &TractionField, a: f64, b: f64, title: &str) -> R
             .titled(title, ("sans-serif", 18))
             .map_err(|e| anyhow!("plot: {e}"))?;
         let (left, right) = root.split_horizontally(width - 140);
-        let err = |e: DrawingAreaErrorKind<std::io::Error>| anyhow!("plot: {e:?}");
+        let err = |e: DrawingAreaErrorKind<std::io::Error>| anyhow!("plot: {e}");
         let mut chart = ChartBuilder::on(&left)
             .caption(
                 format!(
@@ -353,14 +353,14 @@ pub fn traction_map_svg(field: &TractionField, a: f64, b: f64, title: &str) -> R
             .x_label_area_size(40)
             .y_label_area_size(60)
             .build_cartesian_2d(-1.05 * a * mm..1.05 * a * mm, -1.05 * b * mm..1.05 * b * mm)
-            .map_err(|e| anyhow!("plot: {e:?}"))?;
+            .map_err(|e| anyhow!("plot: {e}"))?;
         chart
             .configure_mesh()
             .x_desc("x [mm] (rolling direction)")
             .y_desc("y [mm] (lateral)")
             .label_style(("sans-serif", 12))
             .draw()
-            .map_err(|e| anyhow!("plot: {e:?}"))?;
+            .map_err(|e| anyhow!("plot: {e}"))?;
         let cells = field.strips.iter().flat_map(|s| {
             s.cells.iter().map(move |c| {
                 let t = if tmax_drawn > 0.0 {
@@ -378,7 +378,7 @@ pub fn traction_map_svg(field: &TractionField, a: f64, b: f64, title: &str) -> R
                 )
             })
         });
-        chart.draw_series(cells).map_err(|e| anyhow!("plot: {e:?}"))?;
+        chart.draw_series(cells).map_err(|e| anyhow!("plot: {e}"))?;
         let ellipse: Vec<(f64, f64)> = (0..=200)
             .map(|i| {
                 let t = std::f64::consts::TAU * i as f64 / 200.0;
@@ -387,12 +387,12 @@ pub fn traction_map_svg(field: &TractionField, a: f64, b: f64, title: &str) -> R
             .collect();
         chart
             .draw_series(LineSeries::new(ellipse, RGBColor(120, 120, 120).stroke_width(1)))
-            .map_err(|e| anyhow!("plot: {e:?}"))?;
+            .map_err(|e| anyhow!("plot: {e}"))?;
         chart
             .draw_series(stick_outline(field).into_iter().map(|[p, q]| {
                 PathElement::new(vec![(p.0 * mm, p.1 * mm), (q.0 * mm, q.1 * mm)], BLACK.stroke_width(2))
             }))
-            .map_err(|e| anyhow!("plot: {e:?}"))?;
+            .map_err(|e| anyhow!("plot: {e}"))?;
         // colour bar
         let bar = ChartBuilder::on(&right)
             .margin(12)
@@ -400,14 +400,14 @@ pub fn traction_map_svg(field: &TractionField, a: f64, b: f64, title: &str) -> R
             .y_label_area_size(50)
             .x_label_area_size(20)
             .build_cartesian_2d(0.0..1.0, 0.0..(tmax_drawn / 1e6).max(1e-12));
-        let mut bar = bar.map_err(|e| anyhow!("plot: {e:?}"))?;
+        let mut bar = bar.map_err(|e| anyhow!("plot: {e}"))?;
         bar.configure_mesh()
             .disable_x_mesh()
             .disable_x_axis()
             .y_desc("|τ| [MPa]")
             .label_style(("sans-serif", 12))
             .draw()
-            .map_err(|e| anyhow!("plot: {e:?}"))?;
+            .map_err(|e| anyhow!("plot: {e}"))?;
         let n = 100;
         let top = (tmax_drawn / 1e6).max(1e-12);
         bar.draw_series((0..n).map(|i| {
@@ -417,7 +417,7 @@ pub fn traction_map_svg(field: &TractionField, a: f64, b: f64, title: &str) -> R
                 ViridisRGB::get_color(0.5 * (t0 + t1)).filled(),
             )
         }))
-        .map_err(|e| anyhow!("plot: {e:?}"))?;
+        .map_err(|e| anyhow!("plot: {e}"))?;
         let _ = err;
         root.present().map_err(|e| anyhow!("plot: {e}"))?;
     }

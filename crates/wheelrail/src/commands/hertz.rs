@@ -9,6 +9,7 @@ use anyhow::{bail, Context, Result};
 use serde::Serialize;
 use std::path::Path;
 use wheelrail_contact::{CreepMatrix, HertzError, HertzGeometry, HertzSolution, KalkerCoefficients};
+use wheelrail_core::fmt::Sig;
 use wheelrail_core::{Dimension, MaterialPair};
 
 /// A validated `[hertz]` case in SI.
@@ -171,8 +172,9 @@ fn finite(out: &HertzOut) -> Result<()> {
     ];
     if let Some((name, value)) = results.iter().find(|r| !r.1.is_finite()) {
         anyhow::bail!(
-            "the normal load {:.4e} N makes {name} = {value} (the Hertz solution overflows); a wheel/rail load lies between about 1e3 and 1e6 N",
-            out.normal_load
+            "the normal load {} N makes {name} = {} (the Hertz solution overflows); a wheel/rail load lies between about 1e3 and 1e6 N",
+            Sig(out.normal_load),
+            Sig(*value)
         );
     }
     Ok(())

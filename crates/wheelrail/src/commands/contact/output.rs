@@ -263,7 +263,7 @@ pub fn heat_map_svg(
     let height = ((plot_w * (py.1 - py.0) / (px.1 - px.0)).clamp(220.0, 900.0) + 150.0) as u32;
     let mut svg = String::new();
     {
-        let e = |e: DrawingAreaErrorKind<std::io::Error>| anyhow!("plot: {e:?}");
+        let e = |e: DrawingAreaErrorKind<std::io::Error>| anyhow!("plot: {e}");
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(e)?;
         let root = root.titled(title, ("sans-serif", 17)).map_err(e)?;
