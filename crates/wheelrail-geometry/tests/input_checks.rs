@@ -284,7 +284,8 @@ fn not_converged_message_suggests_smoothing() {
     };
     let msg = e.to_string();
     assert!(
-        msg.contains("y = 0.005775 m") && msg.contains("0.000000003 m") && msg.contains("100 iterations"),
+        // numbers in messages have at most 6 significant digits (wheelrail_core::fmt::Sig): 3e-9, not 0.000000003
+        msg.contains("y = 0.005775 m") && msg.contains("3e-9 m") && msg.contains("100 iterations"),
         "{msg}"
     );
     assert!(msg.contains("try a smoothing length (0.1–1 mm)"), "{msg}");
