@@ -116,6 +116,23 @@ fn reproduce_writes_the_report() {
     // no temporary folder left beside it
     let left: Vec<_> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(left.len(), 1, "{left:?}");
+    // whole sets or none (output_sets_are_whole_or_none): with a folder
+    // where index.html, the report's last file, goes, a second run fails
+    // and leaves the first report's files as they were
+    let before = mark_previous_set(&report);
+    std::fs::remove_file(report.join("index.html")).unwrap();
+    std::fs::create_dir(report.join("index.html")).unwrap();
+    let before: Vec<(String, Vec<u8>)> = before
+        .into_iter()
+        .map(|(n, c)| if n == "index.html" { (n, Vec::new()) } else { (n, c) })
+        .collect();
+    fails_into(
+        &["reproduce".to_string()],
+        &report,
+        &[],
+        &["index.html", "earlier files"],
+    );
+    assert_unchanged(&report, &before, "reproduce, a folder in the way");
     std::fs::remove_dir_all(&d).unwrap();
 }
 
@@ -781,5 +798,496 @@ fn coarse_grids_are_warned_about() {
         err.contains("warning") && err.contains("[geometry] shift_step"),
         "{err}"
     );
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// The names in a folder (hidden ones included), sorted.
+fn entries(dir: &std::path::Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+/// `wheelrail ARGS --out OUT` in the repository, with extra environment variables.
+fn run_into(args: &[String], out: &std::path::Path, env: &[(&str, &str)]) -> Output {
+    let mut c = bin();
+    c.current_dir(repo()).args(args).arg("--out").arg(out);
+    for (k, v) in env {
+        c.env(k, v);
+    }
+    c.output().unwrap()
+}
+
+/// Runs `args` into `out` expecting the exit status 1, no panic and every
+/// needle in stderr.
+fn fails_into(args: &[String], out: &std::path::Path, env: &[(&str, &str)], needles: &[&str]) {
+    let o = run_into(args, out, env);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{args:?} {env:?}: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?} {env:?}: '{n}' not in {err}");
+    }
+}
+
+/// An earlier output set in `out`: each file replaced by a line naming it
+/// (so a file a failed run replaced is seen), a foreign file `notes.txt`.
+/// Returns the names and contents to compare with.
+fn mark_previous_set(out: &std::path::Path) -> Vec<(String, Vec<u8>)> {
+    for name in entries(out) {
+        std::fs::write(out.join(&name), format!("previous set: {name}\n")).unwrap();
+    }
+    std::fs::write(out.join("notes.txt"), "a user's notes, not ours\n").unwrap();
+    entries(out)
+        .into_iter()
+        .map(|n| {
+            let c = if out.join(&n).is_file() {
+                std::fs::read(out.join(&n)).unwrap()
+            } else {
+                Vec::new()
+            };
+            (n, c)
+        })
+        .collect()
+}
+
+fn assert_unchanged(out: &std::path::Path, before: &[(String, Vec<u8>)], what: &str) {
+    let names: Vec<&String> = before.iter().map(|(n, _)| n).collect();
+    let now = entries(out);
+    assert_eq!(
+        now.iter().collect::<Vec<_>>(),
+        names,
+        "{what}: entries of {}",
+        out.display()
+    );
+    for (n, c) in before {
+        if out.join(n).is_file() {
+            let now = std::fs::read(out.join(n)).unwrap();
+            assert!(&now == c, "{what}: {n} was replaced (it holds {} bytes)", now.len());
+        }
+    }
+}
+
+/// output_sets_are_whole_or_none (issue #14)
+///
+/// Source: the output contract (README; docs/case-files.md, "Outputs"): a
+/// run writes its whole set of files or none, and touches nothing else in
+/// the folder. Before, a run failing on a full disk (a 100 KB tmpfs as
+/// `--out`) left part of its set behind (2 of 5 files of `creep`), and
+/// the files written before the failure replaced those of the earlier run.
+/// Two failures are injected for every command that writes a folder
+/// (`reproduce`: in `reproduce_writes_the_report`):
+/// * a folder standing where the set's last file goes: every other file is
+///   written before that one fails;
+/// * a full disk: `WHEELRAIL_FAIL_WRITE_AFTER=1` makes the second file of
+///   a set fail with "No space left on device" (docs/errors.md), into a
+///   folder holding an earlier set and into a new folder.
+///
+/// Each time: exit 1 with a message naming the file; the earlier set (each
+/// file marked with its name), a foreign file and the folder in the way
+/// are as they were, and no temporary folder is left; a new folder is not
+/// created.
+#[test]
+fn output_sets_are_whole_or_none() {
+    let d = tmp("whole_sets");
+    let curve = d.join("curve2.toml");
+    let text = std::fs::read_to_string(repo().join("examples/mbench_curving.toml")).unwrap();
+    assert!(text.contains("points = 30"));
+    std::fs::write(&curve, text.replace("points = 30", "points = 2")).unwrap();
+    let s = |v: &[&str]| -> Vec<String> { v.iter().map(|x| x.to_string()).collect() };
+    let commands: Vec<(&str, Vec<String>, &str)> = vec![
+        (
+            "hertz",
+            s(&["hertz", "examples/thesis_ex1_hertz.toml"]),
+            "hertz_pressure.svg",
+        ),
+        (
+            "creep",
+            s(&["creep", "examples/thesis_ex1_creep.toml"]),
+            "traction_map.csv",
+        ),
+        (
+            "geometry",
+            s(&["geometry", "examples/mbench_s1002_uic60.toml"]),
+            "geometry.svg",
+        ),
+        (
+            "contact",
+            s(&["contact", "examples/thesis_ex1_exact.toml"]),
+            "traction.svg",
+        ),
+        ("curve", s(&["curve", curve.to_str().unwrap()]), "curve_lv.svg"),
+        ("profile", s(&["profile", "UIC60"]), "UIC60.svg"),
+    ];
+    for (name, args, last) in &commands {
+        let out = d.join(name).join("out");
+        let o = run_into(args, &out, &[]);
+        assert!(o.status.success(), "{name}: {}", String::from_utf8_lossy(&o.stderr));
+        assert!(out.join(last).is_file(), "{name}: {last} is written");
+        let before = mark_previous_set(&out);
+        // a folder where the last file goes
+        std::fs::remove_file(out.join(last)).unwrap();
+        std::fs::create_dir(out.join(last)).unwrap();
+        std::fs::write(out.join(last).join("keep.txt"), "in the way\n").unwrap();
+        let before: Vec<(String, Vec<u8>)> = before
+            .into_iter()
+            .map(|(n, c)| if n == *last { (n, Vec::new()) } else { (n, c) })
+            .collect();
+        fails_into(args, &out, &[], &[last]);
+        assert_unchanged(&out, &before, &format!("{name}, a folder in the way"));
+        assert!(
+            out.join(last).join("keep.txt").is_file(),
+            "{name}: the folder in the way is kept"
+        );
+        std::fs::remove_dir_all(out.join(last)).unwrap();
+        let before: Vec<(String, Vec<u8>)> = before.into_iter().filter(|(n, _)| n != last).collect();
+        // a full disk, over the earlier set and into a new folder
+        let full = [("WHEELRAIL_FAIL_WRITE_AFTER", "1")];
+        fails_into(args, &out, &full, &["No space left on device"]);
+        assert_unchanged(&out, &before, &format!("{name}, full disk"));
+        assert_eq!(entries(&d.join(name)), ["out"], "{name}: nothing beside the folder");
+        let new = d.join(name).join("new");
+        fails_into(args, &new, &full, &["No space left on device"]);
+        assert!(!new.exists(), "{name}: a failed run creates no folder");
+        assert_eq!(entries(&d.join(name)), ["out"], "{name}: nothing beside the folder");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// an_unlabelled_rail_used_as_a_wheel_is_warned_about (issue #14)
+///
+/// Source: the shape of the profile (docs/profiles.md, "Kind"): a rail's
+/// crowned head has its highest point inside, above both ends; a wheel's
+/// lowest point (the flange tip) is inside, below both ends. The rail crown
+/// of examples/rail_crown_r300.csv without its `# kind = rail` line was
+/// accepted as a wheel without a word. Now a warning names the key and the
+/// file and says how to label it; once, though both wheels use it; none
+/// when the file says `# kind = wheel`, or when it is used as a rail.
+#[test]
+fn an_unlabelled_rail_used_as_a_wheel_is_warned_about() {
+    let d = tmp("unlabelled");
+    let crown = std::fs::read_to_string(repo().join("examples/rail_crown_r300.csv")).unwrap();
+    assert!(crown.contains("# kind = rail\n"));
+    std::fs::write(d.join("crown.csv"), crown.replace("# kind = rail\n", "")).unwrap();
+    std::fs::write(
+        d.join("labelled.csv"),
+        crown.replace("# kind = rail\n", "# kind = wheel\n"),
+    )
+    .unwrap();
+    let case = |wheel: &str, rail: &str| -> String {
+        format!("[wheelset]\nprofile = \"{wheel}\"\nflange_back_distance = \"1360 mm\"\nnominal_radius = \"460 mm\"\n[track]\nprofile = \"{rail}\"\ngauge = \"1435 mm\"\nrail_inclination = \"1:40\"\nprofile_is_canted = true\n")
+    };
+    let stderr = |name: &str, text: String| -> String {
+        let path = d.join(name);
+        std::fs::write(&path, text).unwrap();
+        let o = bin()
+            .current_dir(&d)
+            .args([
+                "geometry",
+                path.to_str().unwrap(),
+                "--out",
+                d.join("out").to_str().unwrap(),
+            ])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr).to_string();
+        assert!(!err.contains("panicked"), "{err}");
+        err
+    };
+    let err = stderr("as_wheel.toml", case("crown.csv", "UIC60"));
+    let warnings: Vec<&str> = err
+        .lines()
+        .filter(|l| l.starts_with("warning:") && l.contains("crown.csv"))
+        .collect();
+    assert_eq!(warnings.len(), 1, "one warning: {err}");
+    for needle in [
+        "as_wheel.toml",
+        "[wheelset] profile",
+        "rail",
+        "# kind = wheel",
+        "[track]",
+    ] {
+        assert!(warnings[0].contains(needle), "'{needle}' not in {}", warnings[0]);
+    }
+    let err = stderr("labelled.toml", case("labelled.csv", "UIC60"));
+    assert!(!err.contains("declares no kind"), "{err}");
+    let err = stderr("as_rail.toml", case("S1002", "crown.csv"));
+    assert!(!err.contains("declares no kind"), "{err}");
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// The contract every message of a bad input meets (docs/errors.md): exit
+/// 1, no panic, the needles (the key), no number of more than 6
+/// significant digits (no run of 8 or more digits: 1e300 printed whole is
+/// 301), no Rust type name, no sentence twice, and no output folder.
+fn check_message(name: &str, args: &[String], cwd: &std::path::Path, out: &std::path::Path, needles: &[&str]) {
+    let o = bin()
+        .current_dir(cwd)
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).to_string();
+    assert_eq!(o.status.code(), Some(1), "{name}: {err}");
+    assert!(!err.contains("panicked"), "{name}: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{name}: '{n}' not in {err}");
+    }
+    let longest_digits = err
+        .split(|c: char| !c.is_ascii_digit())
+        .map(str::len)
+        .max()
+        .unwrap_or(0);
+    assert!(longest_digits < 8, "{name}: a number printed in full: {err}");
+    for rust in [
+        "usize",
+        "f64",
+        "enum",
+        "struct",
+        "RawQuantity",
+        "CreepForces",
+        "Some(",
+        "{ fx",
+        "sequence",
+    ] {
+        assert!(!err.contains(rust), "{name}: Rust's '{rust}' in {err}");
+    }
+    let error = err.lines().find(|l| l.starts_with("error:")).unwrap_or_default();
+    let parts: Vec<&str> = error
+        .split([':', ';'])
+        .map(str::trim)
+        .filter(|p| p.len() > 20)
+        .collect();
+    for (i, p) in parts.iter().enumerate() {
+        assert!(!parts[i + 1..].contains(p), "{name}: '{p}' twice in {error}");
+    }
+    assert!(!out.exists(), "{name}: nothing may be written");
+}
+
+/// messages_are_short_keyed_and_plain (issue #14)
+///
+/// Source: the message contract (README; docs/errors.md): numbers with
+/// 4–6 significant digits, the key of every failing input or solver
+/// option named, no Rust type names, no sentence repeated. Each case is one
+/// of issue #14's, with what it printed before:
+/// * hertz `normal_load = 5e-324`: N printed with 324 digits;
+/// * creep `friction = 1e300`: μ printed with 301 digits;
+/// * contact `[contact.solver] tolerance = 1e-30`: "residual
+///   0.0000000000000867… > tolerance 0.000…1", no key;
+/// * contact `[contact.solver] max_iterations = 1`: no key;
+/// * contact `[contact.profiles] max_gap = "1e-9 m"`: "no contact: the gap
+///   nowhere falls below the approach 1.6898669246283307e-4 m", no key;
+/// * curve `[curving.solver] max_iterations = 1`: no key;
+/// * hertz `normal_load = true`: "untagged enum RawQuantity";
+/// * creep `[creep.sweep] points = -1`: "expected usize";
+/// * creep `[patch] a = 1e300`: "CreepForces { fx: NaN, … }", no key;
+/// * creep `[patch] normal_load = 1e300` with the exact model: "residual inf";
+/// * creep `[creep.exact] nx = ny = 2`: the grid-edge sentence twice, no key.
+#[test]
+fn messages_are_short_keyed_and_plain() {
+    let d = tmp("messages");
+    let example = |name: &str| std::fs::read_to_string(repo().join("examples").join(name)).unwrap();
+    let replaced = |name: &str, from: &str, to: &str| -> String {
+        let text = example(name);
+        assert!(text.contains(from), "{from} not in {name}");
+        text.replacen(from, to, 1)
+    };
+    let patch = |body: &str| format!("[patch]\n{body}\n[creep]\nfriction = 0.3\nxi = 0.001\n");
+    let exact_only = replaced(
+        "thesis_ex1_creep.toml",
+        "models = [\"linear\", \"heuristic\", \"fastsim\", \"polach\"]",
+        "models = [\"exact\"]",
+    )
+    .replace("[creep.fastsim]\nnx = 50\nny = 50\n", "")
+    .replace("[creep.traction_map]\nxi = 0.002\n", "");
+    let cases: Vec<(&str, &str, String, Vec<&str>)> = vec![
+        (
+            "hertz_tiny_load",
+            "hertz",
+            replaced(
+                "thesis_ex1_hertz.toml",
+                "normal_load = \"3500 lbf\"",
+                "normal_load = 5e-324",
+            ),
+            vec!["[hertz]", "5e-324"],
+        ),
+        (
+            "creep_huge_friction",
+            "creep",
+            replaced("thesis_ex1_creep.toml", "friction = 0.65", "friction = 1e300"),
+            vec!["[creep] friction", "1e300"],
+        ),
+        (
+            "contact_tolerance",
+            "contact",
+            example("thesis_ex1_exact.toml") + "[contact.solver]\ntolerance = 1e-30\n",
+            vec!["[contact.solver] tolerance", "1e-30"],
+        ),
+        (
+            "contact_max_iterations",
+            "contact",
+            example("thesis_ex1_exact.toml") + "[contact.solver]\nmax_iterations = 1\n",
+            vec!["[contact.solver]", "max_iterations (now 1)"],
+        ),
+        (
+            "contact_max_gap",
+            "contact",
+            replaced(
+                "mbench_exact.toml",
+                "side = \"left\"\n",
+                "side = \"left\"\nmax_gap = \"1e-9 m\"\n",
+            ),
+            vec!["[contact.profiles] max_gap", "1e-9 m"],
+        ),
+        (
+            "curve_max_iterations",
+            "curve",
+            replaced("mbench_curving.toml", "points = 30", "points = 2") + "[curving.solver]\nmax_iterations = 1\n",
+            vec!["[curving.solver] max_iterations = 1"],
+        ),
+        (
+            "quantity_type",
+            "hertz",
+            replaced(
+                "thesis_ex1_hertz.toml",
+                "normal_load = \"3500 lbf\"",
+                "normal_load = true",
+            ),
+            vec!["line", "a number (SI) or a string \"value unit\""],
+        ),
+        (
+            "count_type",
+            "creep",
+            replaced("thesis_ex1_creep.toml", "points = 101", "points = -1"),
+            vec!["line", "a whole number ≥ 0"],
+        ),
+        (
+            "huge_patch",
+            "creep",
+            patch("a = 1e300\nb = \"4 mm\"\nnormal_load = \"100 kN\""),
+            vec!["[patch] a", "1e300"],
+        ),
+        (
+            "huge_patch_load",
+            "creep",
+            patch("a = \"6 mm\"\nb = \"4 mm\"\nnormal_load = 1e300") + "models = [\"exact\"]\n",
+            vec!["[patch] normal_load", "1e300"],
+        ),
+        (
+            "exact_grid",
+            "creep",
+            exact_only + "[creep.exact]\nnx = 2\nny = 2\n",
+            vec!["[creep.exact]", "2 × 2", "grid edge"],
+        ),
+    ];
+    for (name, command, text, needles) in cases {
+        let case = d.join(format!("{name}.toml"));
+        std::fs::write(&case, text).unwrap();
+        let args = [command.to_string(), case.to_str().unwrap().to_string()];
+        check_message(name, &args, &d, &d.join(format!("{name}_out")), &needles);
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// every_class_of_bad_input_exits_1_naming_its_key (docs/errors.md)
+///
+/// Source: docs/errors.md, one case per class of bad input it lists (the
+/// classes of messages_are_short_keyed_and_plain, the curving range and
+/// the output failures are in their own tests): each exits 1, names the
+/// file and what to change, meets the message contract of
+/// `check_message` and writes no output folder. The command line itself
+/// is clap's: a missing argument exits 2.
+#[test]
+fn every_class_of_bad_input_exits_1_naming_its_key() {
+    let d = tmp("classes");
+    let hertz = "[hertz]\nnormal_load = \"3500 lbf\"\nbody1 = { radius_rolling = \"16.5 in\", radius_lateral = \"inf\" }\nbody2 = { radius_rolling = \"inf\", radius_lateral = \"10 in\" }\n";
+    let with_load = |load: &str| hertz.replace("normal_load = \"3500 lbf\"", &format!("normal_load = {load}"));
+    let wheelset = "[wheelset]\nprofile = \"S1002\"\nflange_back_distance = \"1360 mm\"\nnominal_radius = \"460 mm\"\n";
+    let track =
+        "[track]\nprofile = \"UIC60\"\ngauge = \"1435 mm\"\nrail_inclination = \"1:40\"\nprofile_is_canted = true\n";
+    std::fs::write(
+        d.join("bad_rail.csv"),
+        "# kind = rail\n-30, -2\n-10, -0.2\n0, 0\n10, -0.2x\n30, -2\n",
+    )
+    .unwrap();
+    let cases: Vec<(&str, &str, String, Vec<&str>)> = vec![
+        ("unknown_key", "hertz", "[hertz]\nnormal_lod = 1\n".into(), vec!["line 2", "normal_lod", "normal_load"]),
+        ("syntax", "hertz", "[hertz]\nnormal_load = \n".into(), vec!["line 2"]),
+        ("wrong_dimension", "hertz", with_load("\"3500 mm\""), vec!["[hertz] normal_load", "a force [N] was expected"]),
+        ("unknown_unit", "hertz", with_load("\"3500 lbs\""), vec!["[hertz] normal_load", "'lbs'", "lbf"]),
+        ("out_of_range", "hertz", with_load("-5"), vec!["[hertz] normal_load", "positive", "-5"]),
+        (
+            "implausible_material",
+            "hertz",
+            format!("[materials]\nwheel = {{ youngs_modulus = \"210 Pa\" }}\n{hertz}"),
+            vec!["[materials] wheel.youngs_modulus", "check the unit"],
+        ),
+        (
+            "unknown_name",
+            "creep",
+            format!("{hertz}[creep]\nfriction = 0.3\nmodels = [\"fastsm\"]\n"),
+            vec!["[creep] models[0]", "fastsm", "fastsim"],
+        ),
+        (
+            "ignored_section",
+            "creep",
+            format!("{hertz}[creep]\nfriction = 0.3\nmodels = [\"linear\"]\n[creep.polach]\nk_a = 0.5\n"),
+            vec!["[creep.polach]", "ignored"],
+        ),
+        ("missing_section", "hertz", "title = \"x\"\n".into(), vec!["no [hertz] section"]),
+        (
+            "missing_profile",
+            "geometry",
+            format!("{}{track}", wheelset.replace("\"S1002\"", "\"nothere.prw\"")),
+            vec!["[wheelset] profile", "nothere.prw", "built-in"],
+        ),
+        (
+            "bad_profile_file",
+            "geometry",
+            format!("{wheelset}[track]\nprofile = \"bad_rail.csv\"\ngauge = \"1435 mm\"\n"),
+            vec!["[track] profile", "bad_rail.csv, line 5", "-0.2x"],
+        ),
+        (
+            "wrong_kind",
+            "geometry",
+            format!("{wheelset}[track]\nprofile = \"S1002\"\ngauge = \"1435 mm\"\n"),
+            vec!["[track] profile", "expected a rail profile"],
+        ),
+        (
+            "does_not_fit",
+            "geometry",
+            format!("{}{track}", wheelset.replace("1360 mm", "1420 mm")),
+            vec!["does not fit", "wheelset.flange_back_distance", "track.gauge"],
+        ),
+        (
+            "beyond_a_limit",
+            "creep",
+            format!("{hertz}[creep]\nfriction = 0.3\nxi = 1e308\n"),
+            vec!["[creep] xi", "1e308", "±1e6"],
+        ),
+        ("result_overflow", "hertz", with_load("1e300"), vec!["[hertz] normal_load", "overflows"]),
+        (
+            "outside_the_table",
+            "contact",
+            format!("{wheelset}{track}[contact]\ngap = \"profiles\"\nnormal_load = \"80 kN\"\n[contact.profiles]\nshift = \"30 mm\"\nside = \"left\"\n"),
+            vec!["[contact.profiles] shift", "[geometry] shift_min … shift_max"],
+        ),
+    ];
+    for (name, command, text, needles) in cases {
+        let case = d.join(format!("{name}.toml"));
+        std::fs::write(&case, text).unwrap();
+        let mut needles = needles;
+        let file = format!("{name}.toml");
+        needles.push(&file);
+        let args = [command.to_string(), case.to_str().unwrap().to_string()];
+        check_message(name, &args, &d, &d.join(format!("{name}_out")), &needles);
+    }
+    let o = bin().current_dir(&d).args(["hertz"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(2), "a malformed command line");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("Usage"));
     std::fs::remove_dir_all(&d).unwrap();
 }

@@ -12,9 +12,11 @@
 //! force) and `curve_lv.svg` (L/V with the Nadal limit). `--json` prints an
 //! array, one object per point.
 //!
-//! Exit status: 1 on a bad case (nothing is written) or when no point
-//! converges; 0 otherwise, with a warning on stderr naming each point that
-//! did not converge (those rows carry `converged = false` and the reason).
+//! Exit status: 1 on a bad case or an operating point outside the model's
+//! range (nothing is written), when no point converges (nothing is
+//! written), or when more than half of the points fail ([`more_than_half_failed`];
+//! the output is written); 0 otherwise. Each point that did not converge
+//! gets a warning on stderr (its row carries `converged = false` and the reason).
 //!
 //! | file | holds |
 //! |---|---|
@@ -42,6 +44,7 @@ use std::path::Path;
 use wheelrail_contact::creep::{CreepModel, ExactSpec, ModelSpec};
 use wheelrail_contact::exact::NormalOptions;
 use wheelrail_contact::problem::ProblemOptions;
+use wheelrail_core::fmt::Sig;
 use wheelrail_curving::{
     CurvingError, CurvingGeometry, CurvingProblem, CurvingSolution, NewtonOptions, Operating, PatchSource,
     ProfilePatches, Terms, Validity, WheelsetLoad,
@@ -187,6 +190,19 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     bar.finish_and_clear();
     let points: Vec<PointOut> = results.iter().map(|(op, r)| point_out(op, r)).collect();
     let failed: Vec<&PointOut> = points.iter().filter(|p| !p.converged).collect();
+    // the solver options that bound a Newton run that ran out, by key
+    let newton_hint = if results
+        .iter()
+        .any(|(_, r)| matches!(r, Err(CurvingError::NotConverged { .. })))
+    {
+        format!(
+            "; Newton's method is bounded by [curving.solver] max_iterations = {} per regime attempt and tolerance = {} (the step of the scaled unknowns)",
+            prepared.newton.max_iterations,
+            Sig(prepared.newton.step_tolerance)
+        )
+    } else {
+        String::new()
+    };
     if failed.len() == points.len() {
         for p in failed.iter().take(5) {
             eprintln!(
@@ -197,7 +213,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
             );
         }
         bail!(
-            "{}: no operating point converged ({} tried); nothing written",
+            "{}: no operating point converged ({} tried); nothing written{newton_hint}",
             file.path.display(),
             points.len()
         );
@@ -229,11 +245,26 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     files.write_all(&dir)?;
     if common.json {
         say(serde_json::to_string_pretty(&points)?);
-        return Ok(());
+    } else {
+        print_text(&case, &prepared, &points);
+        say(format!("wrote {} files to {}", files.into_files().len(), dir.display()));
     }
-    print_text(&case, &prepared, &points);
-    say(format!("wrote {} files to {}", files.into_files().len(), dir.display()));
+    if more_than_half_failed(failed.len(), points.len()) {
+        bail!(
+            "{}: {} of {} operating points did not converge, more than half: the sweep mostly lies where the model finds no steady state; the converged points are written to {}{newton_hint}",
+            file.path.display(),
+            failed.len(),
+            points.len(),
+            dir.display()
+        );
+    }
     Ok(())
+}
+
+/// The exit-status rule of a run: more than half of its points failed
+/// (README, docs/case-files.md). Then `curve` exits 1, its output written.
+pub fn more_than_half_failed(failed: usize, points: usize) -> bool {
+    2 * failed > points
 }
 
 fn print_text(case: &CurveCase, prepared: &Prepared, points: &[PointOut]) {

@@ -6,6 +6,7 @@ use crate::plot::{stacked_svg, Panel, Series};
 use crate::CommonArgs;
 use anyhow::{bail, Context, Result};
 use std::path::Path;
+use wheelrail_core::fmt::Sig;
 use wheelrail_core::{Dimension, RawQuantity};
 use wheelrail_geometry::{
     contact_table, ContactRow, ContactSolver, ContactTable, Fit, SearchOptions, Side, TableOptions, Track, Wheelset,
@@ -106,7 +107,8 @@ fn smoothing(case: &CaseFile, section: &str, raw: &Option<RawQuantity>) -> Resul
     if !v.is_finite() || v < 0.0 {
         bail!(
             "{}: the smoothing length must be finite and ≥ 0 (docs/profiles.md), got {v} m",
-            case.at(section, "smoothing")
+            case.at(section, "smoothing"),
+            v = Sig(v)
         );
     }
     Ok(v)
@@ -128,7 +130,12 @@ pub fn load_case(case: &CaseFile) -> Result<GeometryCase> {
     let ws_smooth = smoothing(case, "wheelset", &w.smoothing)?;
     let [(l, lk), (r, rk)] = side_specs(case, "wheelset", &w.profile, &w.left_profile, &w.right_profile)?;
     let (left_wheel, _) = crate::profiles::load(l, &dir, ProfileKind::Wheel, ws_smooth, &case.at("wheelset", lk))?;
-    let (right_wheel, _) = crate::profiles::load(r, &dir, ProfileKind::Wheel, ws_smooth, &case.at("wheelset", rk))?;
+    // one profile for both sides is read (and warned about) once
+    let right_wheel = if (r, rk) == (l, lk) {
+        left_wheel.clone()
+    } else {
+        crate::profiles::load(r, &dir, ProfileKind::Wheel, ws_smooth, &case.at("wheelset", rk))?.0
+    };
     let wheelset = Wheelset {
         left: left_wheel,
         right: right_wheel,
@@ -151,8 +158,11 @@ pub fn load_case(case: &CaseFile) -> Result<GeometryCase> {
     let tr_smooth = smoothing(case, "track", &t.smoothing)?;
     let [(l, lk), (r, rk)] = side_specs(case, "track", &t.profile, &t.left_profile, &t.right_profile)?;
     let (left_rail, left_points) = crate::profiles::load(l, &dir, ProfileKind::Rail, tr_smooth, &case.at("track", lk))?;
-    let (right_rail, right_points) =
-        crate::profiles::load(r, &dir, ProfileKind::Rail, tr_smooth, &case.at("track", rk))?;
+    let (right_rail, right_points) = if (r, rk) == (l, lk) {
+        (left_rail.clone(), left_points.clone())
+    } else {
+        crate::profiles::load(r, &dir, ProfileKind::Rail, tr_smooth, &case.at("track", rk))?
+    };
     let builtin_canted = [is_builtin_canted(&left_points), is_builtin_canted(&right_points)];
     if builtin_canted[0] != builtin_canted[1] && t.profile_is_canted.is_none() {
         bail!(

@@ -8,7 +8,8 @@ use crate::CommonArgs;
 use anyhow::{bail, Context, Result};
 use serde::Serialize;
 use std::path::Path;
-use wheelrail_contact::{CreepMatrix, HertzGeometry, HertzSolution, KalkerCoefficients};
+use wheelrail_contact::{CreepMatrix, HertzError, HertzGeometry, HertzSolution, KalkerCoefficients};
+use wheelrail_core::fmt::Sig;
 use wheelrail_core::{Dimension, MaterialPair};
 
 /// A validated `[hertz]` case in SI.
@@ -171,8 +172,9 @@ fn finite(out: &HertzOut) -> Result<()> {
     ];
     if let Some((name, value)) = results.iter().find(|r| !r.1.is_finite()) {
         anyhow::bail!(
-            "the normal load {:.4e} N makes {name} = {value} (the Hertz solution overflows); a wheel/rail load lies between about 1e3 and 1e6 N",
-            out.normal_load
+            "the normal load {} N makes {name} = {} (the Hertz solution overflows); a wheel/rail load lies between about 1e3 and 1e6 N",
+            Sig(out.normal_load),
+            Sig(*value)
         );
     }
     Ok(())
@@ -181,7 +183,15 @@ fn finite(out: &HertzOut) -> Result<()> {
 pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     let case = CaseFile::load(path)?;
     let hertz_case = load_case(&case)?;
-    let out = solve(&hertz_case).with_context(|| case.at("hertz", hertz_case.geometry_keys))?;
+    let out = solve(&hertz_case).map_err(|e| {
+        // an ellipse out of range comes from the load as much as from the radii
+        let keys = if matches!(e.downcast_ref(), Some(HertzError::OutOfRange { .. })) {
+            format!("normal_load, {}", hertz_case.geometry_keys)
+        } else {
+            hertz_case.geometry_keys.to_string()
+        };
+        e.context(case.at("hertz", &keys))
+    })?;
     finite(&out).with_context(|| case.at("hertz", "normal_load"))?;
     let g = out.kalker.g_modulus;
     if out.hertz.p0 > PLAUSIBLE_PRESSURE_RATIO * g {

@@ -8,9 +8,11 @@ use crate::models::{RawExact, RawFastsim, RawModels, RawPolach, RawTableModel, U
 use anyhow::{bail, Result};
 use serde::Deserialize;
 use wheelrail_contact::creep::{ModelKind, ModelSpec};
+use wheelrail_core::fmt::Sig;
 use wheelrail_core::{Dimension, MaterialPair, RawQuantity};
 use wheelrail_curving::{
-    CurveDirection, Operating, OperatingBase, Sweep as CurveSweep, SweepVariable, STANDARD_GRAVITY,
+    CurveDirection, Operating, OperatingBase, OperatingRange, OutOfRange, Sweep as CurveSweep, SweepVariable,
+    STANDARD_GRAVITY,
 };
 use wheelrail_geometry::Side;
 
@@ -142,7 +144,8 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
     if friction > 5.0 {
         bail!(
             "{}: μ = {friction} is not a friction coefficient of metals (expected 0 < μ ≤ 5; dry wheel/rail 0.3–0.6)",
-            case.at(SECTION, "friction")
+            case.at(SECTION, "friction"),
+            friction = Sig(friction)
         );
     }
     let kinds: Vec<(&str, ModelKind)> = ModelKind::ALL.iter().map(|k| (k.name(), *k)).collect();
@@ -177,7 +180,9 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
             if !h.is_finite() || h.abs() >= base {
                 bail!(
                     "{}: a cant of {h} m over a base of {base} m is not possible (|h| < base)",
-                    case.at(SECTION, "cant")
+                    case.at(SECTION, "cant"),
+                    h = Sig(h),
+                    base = Sig(base)
                 );
             }
             (h / base).asin()
@@ -195,7 +200,8 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
     if superelevation.abs() >= 0.5 {
         bail!(
             "{}: {superelevation} rad is not a small superelevation angle (|φ_SE| < 0.5 rad)",
-            case.at(SECTION, "superelevation")
+            case.at(SECTION, "superelevation"),
+            superelevation = Sig(superelevation)
         );
     }
     let speed = match &c.speed {
@@ -209,7 +215,8 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
             if v.is_nan() || v <= 0.0 {
                 bail!(
                     "{}: the curve radius must be positive (inf for tangent track), got {v} m",
-                    case.at(SECTION, "radius")
+                    case.at(SECTION, "radius"),
+                    v = Sig(v)
                 );
             }
             Some(v)
@@ -274,7 +281,8 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
         if !(t > 0.0 && t < 1e-2) {
             bail!(
                 "{}: expected 0 < tolerance < 1e-2 (the ∞-norm of the Newton step of the scaled unknowns), got {t}",
-                case.at("curving.solver", "tolerance")
+                case.at("curving.solver", "tolerance"),
+                t = Sig(t)
             );
         }
     }
@@ -292,11 +300,12 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
         if !(h > 0.0 && h < 0.1) {
             bail!(
                 "{}: expected 0 < c < 0.1 (relative forward-difference step, Moas eq 5.10), got {h}",
-                case.at("curving.solver", "jacobian_step")
+                case.at("curving.solver", "jacobian_step"),
+                h = Sig(h)
             );
         }
     }
-    Ok(CurvingInputs {
+    let inputs = CurvingInputs {
         axle_load,
         friction,
         model,
@@ -309,7 +318,37 @@ pub fn load_curving(case: &CaseFile, gauge: f64) -> Result<CurvingInputs> {
         tolerance,
         max_iterations,
         jacobian_step,
-    })
+    };
+    check_operating_range(case, &inputs, gauge)?;
+    Ok(inputs)
+}
+
+/// Refuses operating points outside the range the model admits
+/// ([`OperatingRange`]: speed, radius, cant deficiency; docs/curving.md §7)
+/// before anything is solved, naming the key that sets the offending
+/// quantity: the fixed `speed` or `radius`, or the sweep end that gives it.
+/// Along a sweep V, R and φ_D are monotonic, so its two ends bound every point.
+fn check_operating_range(case: &CaseFile, c: &CurvingInputs, gauge: f64) -> Result<()> {
+    let range = OperatingRange::default();
+    let points = c.points();
+    let ends: Vec<(&str, &Operating)> = match (c.sweep, points.first(), points.last()) {
+        (None, Some(p), _) => vec![("", p)],
+        (Some(_), Some(first), Some(last)) => vec![("from", first), ("to", last)],
+        _ => Vec::new(),
+    };
+    for (end, op) in ends {
+        let Err(e) = op.check_range(&range, gauge, STANDARD_GRAVITY) else {
+            continue;
+        };
+        let key = match (c.sweep.is_some(), &e) {
+            (_, OutOfRange::Speed { .. }) if c.speed.is_some() => case.at(SECTION, "speed"),
+            (_, OutOfRange::Radius { .. }) if c.radius.is_some() => case.at(SECTION, "radius"),
+            (false, _) => case.at(SECTION, "speed / radius"),
+            (true, _) => case.at("curving.sweep", end),
+        };
+        bail!("{key}: {e}");
+    }
+    Ok(())
 }
 
 fn load_sweep(
@@ -352,7 +391,9 @@ fn load_sweep(
     if from == to {
         bail!(
             "{}: need two different ends, got {from} and {to}",
-            case.at(sec, "from / to")
+            case.at(sec, "from / to"),
+            from = Sig(from),
+            to = Sig(to)
         );
     }
     match variable {
@@ -383,7 +424,8 @@ fn load_sweep(
                 if v.abs() >= 0.5 {
                     bail!(
                         "{}: {v} rad is not a small cant deficiency (|φ_D| < 0.5 rad)",
-                        case.at(sec, key)
+                        case.at(sec, key),
+                        v = Sig(v)
                     );
                 }
             }
@@ -402,7 +444,7 @@ fn load_sweep(
                         if v + superelevation <= 0.0 {
                             bail!(
                                 "{}: φ_D = {v} rad with φ_SE = {superelevation} rad needs V²/(Rg) = φ_D + φ_SE ≤ 0: no curve radius gives it at a fixed speed",
-                                case.at(sec, key)
+                                case.at(sec, key), v = Sig(v), superelevation = Sig(superelevation)
                             );
                         }
                     }
@@ -419,7 +461,7 @@ fn load_sweep(
                             bail!(
                                 "{}: φ_D = {v} rad is below −φ_SE = {} rad: that would need V² < 0",
                                 case.at(sec, key),
-                                -superelevation
+                                Sig(-superelevation), v = Sig(v)
                             );
                         }
                     }
