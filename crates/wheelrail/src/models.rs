@@ -373,6 +373,7 @@ mod tests {
             fastsim: None,
             polach: c.polach.as_ref(),
             exact: c.exact.as_ref(),
+            table: None,
         };
         let e = raw.exact(&file, Use::Creep).unwrap_err().to_string();
         assert!(e.contains("t.toml: [creep.exact] spin_offset"), "{e}");

@@ -424,6 +424,104 @@ pub fn traction_map_svg(field: &TractionField, a: f64, b: f64, title: &str) -> R
     Ok(svg)
 }
 
+/// A heat map's data and labels ([`heat_map_svg`]).
+pub struct HeatMap {
+    pub title: String,
+    pub subtitle: String,
+    pub x_desc: String,
+    pub y_desc: String,
+    /// cell centres along x (uniform)
+    pub xs: Vec<f64>,
+    /// cell centres along y (uniform)
+    pub ys: Vec<f64>,
+    /// values ≥ 0, index i_y · n_x + i_x
+    pub values: Vec<f64>,
+    /// the colour bar's label
+    pub unit: String,
+}
+
+/// A heat map of `values` (index i_y · n_x + i_x, ≥ 0) over cells centred at
+/// `xs` × `ys` (uniform spacing), with a colour bar labelled `unit`; the
+/// largest value is named in the subtitle.
+pub fn heat_map_svg(map: &HeatMap) -> Result<String> {
+    let HeatMap {
+        title,
+        subtitle,
+        x_desc,
+        y_desc,
+        xs,
+        ys,
+        values,
+        unit,
+    } = map;
+    let (xs, ys, values) = (xs.as_slice(), ys.as_slice(), values.as_slice());
+    use plotters::style::colors::colormaps::ViridisRGB;
+    let err = |e: DrawingAreaErrorKind<std::io::Error>| anyhow!("plot: {e:?}");
+    let half = |v: &[f64]| if v.len() > 1 { 0.5 * (v[1] - v[0]) } else { 0.5 };
+    let (hx, hy) = (half(xs), half(ys));
+    let (x0, x1) = (xs[0] - hx, xs[xs.len() - 1] + hx);
+    let (y0, y1) = (ys[0] - hy, ys[ys.len() - 1] + hy);
+    let vmax = values.iter().cloned().fold(0.0_f64, f64::max).max(1e-300);
+    let (width, height) = (900u32, 560u32);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let root = root.titled(title, ("sans-serif", 18)).map_err(err)?;
+        let (left, right) = root.split_horizontally(width - 130);
+        let mut chart = ChartBuilder::on(&left)
+            .caption(subtitle, ("sans-serif", 13))
+            .margin(14)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc(x_desc)
+            .y_desc(y_desc)
+            .label_style(("sans-serif", 12))
+            .draw()
+            .map_err(err)?;
+        let nx = xs.len();
+        chart
+            .draw_series(values.iter().enumerate().map(|(k, &v)| {
+                let (x, y) = (xs[k % nx], ys[k / nx]);
+                Rectangle::new(
+                    [(x - hx, y - hy), (x + hx, y + hy)],
+                    ViridisRGB::get_color(v / vmax).filled(),
+                )
+            }))
+            .map_err(err)?;
+        let mut bar = ChartBuilder::on(&right)
+            .margin(14)
+            .margin_top(60)
+            .y_label_area_size(55)
+            .x_label_area_size(20)
+            .build_cartesian_2d(0.0..1.0, 0.0..vmax)
+            .map_err(err)?;
+        bar.configure_mesh()
+            .disable_x_mesh()
+            .disable_x_axis()
+            .y_desc(unit)
+            .label_style(("sans-serif", 12))
+            .draw()
+            .map_err(err)?;
+        let n = 100;
+        bar.draw_series((0..n).map(|i| {
+            let (t0, t1) = (i as f64 / n as f64, (i + 1) as f64 / n as f64);
+            Rectangle::new(
+                [(0.0, t0 * vmax), (1.0, t1 * vmax)],
+                ViridisRGB::get_color(0.5 * (t0 + t1)).filled(),
+            )
+        }))
+        .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -515,84 +613,4 @@ mod tests {
             "NaN must split the line in two (one series: no legend)"
         );
     }
-}
-
-/// A heat map of `values` (index i_y · n_x + i_x, ≥ 0) over cells centred at
-/// `xs` × `ys` (uniform spacing), with a colour bar labelled `unit`; the
-/// largest value is named in the subtitle.
-pub fn heat_map_svg(
-    title: &str,
-    subtitle: &str,
-    x_desc: &str,
-    y_desc: &str,
-    xs: &[f64],
-    ys: &[f64],
-    values: &[f64],
-    unit: &str,
-) -> Result<String> {
-    use plotters::style::colors::colormaps::ViridisRGB;
-    let err = |e: DrawingAreaErrorKind<std::io::Error>| anyhow!("plot: {e:?}");
-    let half = |v: &[f64]| if v.len() > 1 { 0.5 * (v[1] - v[0]) } else { 0.5 };
-    let (hx, hy) = (half(xs), half(ys));
-    let (x0, x1) = (xs[0] - hx, xs[xs.len() - 1] + hx);
-    let (y0, y1) = (ys[0] - hy, ys[ys.len() - 1] + hy);
-    let vmax = values.iter().cloned().fold(0.0_f64, f64::max).max(1e-300);
-    let (width, height) = (900u32, 560u32);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let root = root.titled(title, ("sans-serif", 18)).map_err(err)?;
-        let (left, right) = root.split_horizontally(width - 130);
-        let mut chart = ChartBuilder::on(&left)
-            .caption(subtitle, ("sans-serif", 13))
-            .margin(14)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc(x_desc)
-            .y_desc(y_desc)
-            .label_style(("sans-serif", 12))
-            .draw()
-            .map_err(err)?;
-        let nx = xs.len();
-        chart
-            .draw_series(values.iter().enumerate().map(|(k, &v)| {
-                let (x, y) = (xs[k % nx], ys[k / nx]);
-                Rectangle::new(
-                    [(x - hx, y - hy), (x + hx, y + hy)],
-                    ViridisRGB::get_color(v / vmax).filled(),
-                )
-            }))
-            .map_err(err)?;
-        let mut bar = ChartBuilder::on(&right)
-            .margin(14)
-            .margin_top(60)
-            .y_label_area_size(55)
-            .x_label_area_size(20)
-            .build_cartesian_2d(0.0..1.0, 0.0..vmax)
-            .map_err(err)?;
-        bar.configure_mesh()
-            .disable_x_mesh()
-            .disable_x_axis()
-            .y_desc(unit)
-            .label_style(("sans-serif", 12))
-            .draw()
-            .map_err(err)?;
-        let n = 100;
-        bar.draw_series((0..n).map(|i| {
-            let (t0, t1) = (i as f64 / n as f64, (i + 1) as f64 / n as f64);
-            Rectangle::new(
-                [(0.0, t0 * vmax), (1.0, t1 * vmax)],
-                ViridisRGB::get_color(0.5 * (t0 + t1)).filled(),
-            )
-        }))
-        .map_err(err)?;
-        root.present().map_err(err)?;
-    }
-    Ok(svg)
 }

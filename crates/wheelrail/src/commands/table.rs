@@ -11,7 +11,7 @@
 use crate::case::CaseFile;
 use crate::models::{RawExact, RawFastsim, RawModels, RawPolach, Use};
 use crate::output::{csv_string, say, Outputs};
-use crate::plot::heat_map_svg;
+use crate::plot::{heat_map_svg, HeatMap};
 use anyhow::{anyhow, bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Deserialize;
@@ -372,21 +372,21 @@ fn add_map(outputs: &mut Outputs, map: &ErrorMap, table: &CreepTable, model: &st
     let median = sorted[sorted.len() / 2];
     outputs.add(
         "error_map.svg",
-        heat_map_svg(
-            &format!("Creep table of {model}: largest error against the model"),
-            &format!(
+        heat_map_svg(&HeatMap {
+            title: format!("Creep table of {model}: largest error against the model"),
+            subtitle: format!(
                 "per cell: max over {MAP_DIRECTIONS} creepage directions and ν = {:?} of |ΔFx|, |ΔFy| (% of μN), |ΔMz| (% of the full-slip spin moment); worst {:.2} %, median cell {:.2} %",
                 table.poisson,
                 100.0 * worst,
                 100.0 * median
             ),
-            "log10(a/b)",
-            "s = |v| / (|v| + 3)   (0: no creep, 0.5: knee, 1: full slip)",
-            &map.ln_ratio.iter().map(|q| q / std::f64::consts::LN_10).collect::<Vec<_>>(),
-            &map.s,
-            &map.max.iter().map(|e| 100.0 * e).collect::<Vec<_>>(),
-            "error [%]",
-        )?,
+            x_desc: "log10(a/b)".into(),
+            y_desc: "s = |v| / (|v| + 3)   (0: no creep, 0.5: knee, 1: full slip)".into(),
+            xs: map.ln_ratio.iter().map(|q| q / std::f64::consts::LN_10).collect(),
+            ys: map.s.clone(),
+            values: map.max.iter().map(|e| 100.0 * e).collect(),
+            unit: "error [%]".into(),
+        })?,
     );
     Ok(())
 }

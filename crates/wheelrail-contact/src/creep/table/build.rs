@@ -5,9 +5,13 @@
 //! # Algorithm
 //!
 //! 1. **Linear limit** of each (ν, a/b) node from the model itself:
-//!    M = (4 f(δ e_k) − f(2δ e_k)) / (2δ) per column k, δ = 1e-3
-//!    (Richardson: the O(δ) nonlinearity of partial slip cancels), and the
-//!    scaling L of (T2) in [`super::param`] from M.
+//!    M = (4 f(δ e_k) − f(2δ e_k)) / (2δ) per column k, δ = 1e-5
+//!    (Richardson: a quadratic nonlinearity cancels). δ is small because
+//!    the exact theory's small-creepage nonlinearity is not quadratic but
+//!    the onset of slip in the edge elements: at a/b = 0.1 on 32 × 32
+//!    elements Mz/υφ is 9.1223 at υφ = 1e-5, 9.1207 at 1e-4, 9.0921 at
+//!    1e-3 and 8.9876 at 2e-3, so δ = 1e-3 extrapolated to 9.197 (+0.8 %).
+//!    The scaling L of (T2) in [`super::param`] comes from M.
 //! 2. **Nodes**: s = 0 from M (no evaluation), s = 1 from the model at
 //!    s = 1 − [`super::FULL_SLIP_GAP`], the rest from the model at the
 //!    node's creepage; a point already evaluated (the poles θ = 0, π, a
@@ -331,7 +335,8 @@ impl PointSource for ModelSource {
         // split big groups so that both cores stay busy at the end
         let chunk = (queries.len() / (4 * rayon::current_num_threads().max(1))).max(16);
         let tasks: Vec<&[usize]> = groups.iter().flat_map(|(_, v)| v.chunks(chunk)).collect();
-        let results: Vec<Result<Vec<(usize, [f64; 3])>, BuildError>> = tasks
+        type TaskResult = Result<Vec<(usize, [f64; 3])>, BuildError>;
+        let results: Vec<TaskResult> = tasks
             .par_iter()
             .map(|task| {
                 let model = self.spec.build().map_err(|e| BuildError::Source(e.to_string()))?;
@@ -354,6 +359,9 @@ impl PointSource for ModelSource {
     }
 }
 
+/// The linear limit of one (ν, a/b) node: M and the scaling L of (T2).
+type Linear = ([[f64; 3]; 3], [f64; 3]);
+
 /// The builder's working state.
 struct Builder<'a> {
     source: &'a dyn PointSource,
@@ -361,7 +369,8 @@ struct Builder<'a> {
     options: &'a BuildOptions,
     axes: [Vec<f64>; 4],
     known: HashMap<[u64; 5], [f64; 3]>,
-    linear: HashMap<(u64, u64), ([[f64; 3]; 3], [f64; 3])>,
+    /// per (ν, ln a/b) bit patterns: M and the scaling L
+    linear: HashMap<(u64, u64), Linear>,
     evaluations: usize,
 }
 
@@ -429,7 +438,7 @@ impl Builder<'_> {
 
     /// Step 1 for every (ν, a/b) node without its linear limit.
     fn linear_limits(&mut self) -> Result<(), BuildError> {
-        const DELTA: f64 = 1e-3;
+        const DELTA: f64 = 1e-5;
         let mut queries = Vec::new();
         let mut todo = Vec::new();
         for &nu in &self.options.poisson {
