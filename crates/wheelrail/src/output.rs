@@ -305,6 +305,17 @@ pub fn format_number(v: f64) -> String {
     }
 }
 
+/// `v`, or 0 when it is round-off noise: smaller than 1e-9 of `scale`,
+/// the size of the quantities it is computed from (a lateral force of
+/// −1.5e-9 N beside a longitudinal one of 1e4 N is a zero).
+pub fn round_off(v: f64, scale: f64) -> f64 {
+    if v.abs() < 1e-9 * scale.abs() {
+        0.0
+    } else {
+        v
+    }
+}
+
 /// The text of an error and its causes, joined by ": " as anyhow's `{:#}`
 /// joins them, leaving out a cause whose text is already there: an error
 /// that shows its source in its own message and also returns it as its
@@ -418,6 +429,13 @@ mod tests {
         );
         let e = anyhow::anyhow!("cause").context("middle").context("top");
         assert_eq!(error_text(&e), "top: middle: cause");
+    }
+
+    #[test]
+    fn round_off_noise_is_zero() {
+        assert_eq!(round_off(-1.5458e-9, 1.39e4), 0.0);
+        assert_eq!(round_off(-12.18, 1.39e4), -12.18);
+        assert_eq!(round_off(1e-30, 0.0), 1e-30);
     }
 
     #[test]

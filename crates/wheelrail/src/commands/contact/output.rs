@@ -3,12 +3,16 @@
 
 use super::patch::{NormalPatch, PatchResult, SurfaceInfo};
 use super::{ContactCase, GapKind, Problem};
-use crate::output::{format_number, Outputs};
+use crate::output::{format_number, round_off, Outputs};
+use crate::plot::map::{self, Aspect, Cell, Map, Overlay};
+use crate::plot::svg::{Rgb, BLACK};
+use crate::plot::traction::OUTLINE_GREY;
 use anyhow::{anyhow, Result};
 use serde::Serialize;
 use wheelrail_contact::creep::Creepage;
 use wheelrail_contact::exact::tangential::{ElementState, TangentialSolution};
 use wheelrail_contact::exact::Grid;
+use wheelrail_core::fmt::Sig;
 
 /// The totals of one patch, as `--json` prints them (SI; forces on the wheel).
 #[derive(Clone, Debug, Serialize)]
@@ -224,13 +228,14 @@ pub fn cell_outline(g: &Grid, member: &dyn Fn(usize) -> bool) -> Vec<[(f64, f64)
 /// An outline drawn over a heat map.
 pub struct Outline {
     pub segments: Vec<[(f64, f64); 2]>,
-    pub color: plotters::style::RGBColor,
-    pub width: u32,
+    pub color: Rgb,
+    pub width: f64,
 }
 
 /// A heat map (viridis) of `values` on the elements of `g` \[in the unit of
-/// `unit`, after dividing by `scale`\]; elements with a value ≤ 0 or NaN are
-/// left white. Optional outlines, and an ellipse (a, b, centre) drawn grey.
+/// `unit`, after dividing by `scale`\], at equal scales in x and y (the
+/// patch's true shape); elements with a value ≤ 0 or NaN are left white.
+/// Optional outlines, and an ellipse (a, b, centre) drawn red.
 #[allow(clippy::too_many_arguments)]
 pub fn heat_map_svg(
     g: &Grid,
@@ -242,8 +247,6 @@ pub fn heat_map_svg(
     outlines: &[Outline],
     ellipse: Option<(f64, f64)>,
 ) -> Result<String> {
-    use plotters::prelude::*;
-    use plotters::style::colors::colormaps::ViridisRGB;
     let vmax = values.iter().copied().filter(|v| v.is_finite()).fold(0.0_f64, f64::max) / scale;
     let mm = 1e3;
     let (x0, x1) = (g.x_min, g.x_min + g.nx as f64 * g.dx);
@@ -257,111 +260,76 @@ pub fn heat_map_svg(
         let d = 0.03 * (r.1 - r.0);
         ((r.0 - d) * mm, (r.1 + d) * mm)
     };
-    let (px, py) = (pad(bx), pad(by));
-    let width = 900u32;
-    let plot_w = 640.0;
-    let height = ((plot_w * (py.1 - py.0) / (px.1 - px.0)).clamp(220.0, 900.0) + 150.0) as u32;
-    let mut svg = String::new();
-    {
-        let e = |e: DrawingAreaErrorKind<std::io::Error>| anyhow!("plot: {e}");
-        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        root.fill(&WHITE).map_err(e)?;
-        let root = root.titled(title, ("sans-serif", 17)).map_err(e)?;
-        let (left, right) = root.split_horizontally(width - 140);
-        let mut chart = ChartBuilder::on(&left)
-            .caption(caption, ("sans-serif", 13))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
-            .build_cartesian_2d(px.0..px.1, py.0..py.1)
-            .map_err(e)?;
-        chart
-            .configure_mesh()
-            .x_desc("x [mm] (rolling direction)")
-            .y_desc("y [mm] (lateral)")
-            .label_style(("sans-serif", 12))
-            .draw()
-            .map_err(e)?;
-        let cells = (0..g.ny).flat_map(|j| {
+    let cells = (0..g.ny)
+        .flat_map(|j| {
             (0..g.nx).filter_map(move |i| {
                 let v = values[g.index(i, j)] / scale;
                 if v.is_nan() || v <= 0.0 {
                     return None;
                 }
-                let t = if vmax > 0.0 { v / vmax } else { 0.0 };
                 let (cx, cy) = (g.x(i), g.y(j));
-                Some(Rectangle::new(
-                    [
-                        ((cx - 0.5 * g.dx) * mm, (cy - 0.5 * g.dy) * mm),
-                        ((cx + 0.5 * g.dx) * mm, (cy + 0.5 * g.dy) * mm),
-                    ],
-                    ViridisRGB::get_color(t).filled(),
-                ))
-            })
-        });
-        chart.draw_series(cells).map_err(e)?;
-        if let Some((a, b)) = ellipse {
-            let pts: Vec<(f64, f64)> = (0..=200)
-                .map(|k| {
-                    let t = std::f64::consts::TAU * k as f64 / 200.0;
-                    (a * t.cos() * mm, b * t.sin() * mm)
+                Some(Cell {
+                    x0: (cx - 0.5 * g.dx) * mm,
+                    x1: (cx + 0.5 * g.dx) * mm,
+                    y0: (cy - 0.5 * g.dy) * mm,
+                    y1: (cy + 0.5 * g.dy) * mm,
+                    value: v,
                 })
-                .collect();
-            chart
-                .draw_series(LineSeries::new(pts, RGBColor(230, 60, 60).stroke_width(2)))
-                .map_err(e)?;
-        }
-        for o in outlines {
-            let style = o.color.stroke_width(o.width);
-            chart
-                .draw_series(
-                    o.segments
-                        .iter()
-                        .map(|[p, q]| PathElement::new(vec![(p.0 * mm, p.1 * mm), (q.0 * mm, q.1 * mm)], style)),
-                )
-                .map_err(e)?;
-        }
-        let top = vmax.max(1e-12);
-        let mut bar = ChartBuilder::on(&right)
-            .margin(12)
-            .margin_top(60)
-            .y_label_area_size(55)
-            .x_label_area_size(20)
-            .build_cartesian_2d(0.0..1.0, 0.0..top)
-            .map_err(e)?;
-        bar.configure_mesh()
-            .disable_x_mesh()
-            .disable_x_axis()
-            .y_desc(unit)
-            .label_style(("sans-serif", 12))
-            .draw()
-            .map_err(e)?;
-        let n = 100;
-        bar.draw_series((0..n).map(|k| {
-            let (t0, t1) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
-            Rectangle::new(
-                [(0.0, t0 * top), (1.0, t1 * top)],
-                ViridisRGB::get_color(0.5 * (t0 + t1)).filled(),
-            )
-        }))
-        .map_err(e)?;
-        root.present().map_err(|err| anyhow!("plot: {err}"))?;
+            })
+        })
+        .collect();
+    let mut overlays: Vec<Overlay> = outlines
+        .iter()
+        .map(|o| Overlay {
+            segments: o
+                .segments
+                .iter()
+                .map(|[p, q]| [(p.0 * mm, p.1 * mm), (q.0 * mm, q.1 * mm)])
+                .collect(),
+            colour: o.color,
+            width: o.width,
+        })
+        .collect();
+    if let Some((a, b)) = ellipse {
+        // under the stick outline, over the contact outline
+        let at = overlays.len().min(1);
+        overlays.insert(
+            at,
+            Overlay {
+                segments: map::ellipse(a * mm, b * mm),
+                colour: Rgb(230, 60, 60),
+                width: 2.0,
+            },
+        );
     }
-    Ok(svg)
+    Ok(map::svg(&Map {
+        title: title.to_string(),
+        subtitle: caption.to_string(),
+        x_label: "x [mm] (rolling direction)".into(),
+        y_label: "y [mm] (lateral)".into(),
+        unit: unit.to_string(),
+        x_range: pad(bx),
+        y_range: pad(by),
+        cells,
+        vmax,
+        overlays,
+        aspect: Aspect::Equal { max_height: 620.0 },
+        width: 900.0,
+    }))
 }
 
-/// The contact-area outline (white) and, for a tangential problem, the stick outline (black).
+/// The contact-area outline (grey) and, for a tangential problem, the stick outline (black).
 pub fn outlines(p: &NormalPatch, t: Option<&TangentialSolution>) -> Vec<Outline> {
     let mut v = vec![Outline {
         segments: cell_outline(&p.grid, &|k| p.normal.pressure[k] > 0.0),
-        color: plotters::style::RGBColor(120, 120, 120),
-        width: 1,
+        color: OUTLINE_GREY,
+        width: 2.0,
     }];
     if let Some(t) = t {
         v.push(Outline {
             segments: cell_outline(&p.grid, &|k| t.state[k] == ElementState::Stick),
-            color: plotters::style::RGBColor(0, 0, 0),
-            width: 2,
+            color: BLACK,
+            width: 2.0,
         });
     }
     v
@@ -376,14 +344,14 @@ pub fn pressure_svg(
 ) -> Result<String> {
     let n = &p.normal;
     let caption = format!(
-        "colour: p (max {:.1} MPa); N = {:.4e} N, area {:.4} mm², {} of {}×{} elements in contact{}",
+        "colour: p (max {:.1} MPa); N = {} N, area {} mm²; grey outline: the {} of {}×{} elements in contact{}",
         n.p_max / 1e6,
-        n.load,
-        n.area * 1e6,
+        Sig(n.load),
+        Sig(n.area * 1e6),
         n.n_contact,
         p.grid.nx,
         p.grid.ny,
-        if t.is_some() { "; black: stick" } else { "" }
+        if t.is_some() { "; black outline: stick" } else { "" }
     );
     heat_map_svg(
         &p.grid,
@@ -401,14 +369,17 @@ pub fn pressure_svg(
 pub fn traction_svg(p: &NormalPatch, t: &TangentialSolution, title: &str) -> Result<String> {
     let mag: Vec<f64> = t.tx.iter().zip(&t.ty).map(|(x, y)| x.hypot(*y)).collect();
     let tmax = mag.iter().copied().fold(0.0_f64, f64::max);
+    // forces and moment with round-off noise (a zero lateral force of 1e-9 N) as 0
+    let force_scale = t.fx.hypot(t.fy);
+    let moment_scale = force_scale * p.normal.area.sqrt();
     let caption = format!(
-        "colour: |τ| (max {:.1} MPa); black: stick ({} elements), grey: contact area ({}); Fx = {:.4e} N, Fy = {:.4e} N, Mz = {:.4e} N·m; leading edge at +x",
+        "colour: |τ| (max {:.1} MPa); black outline: stick ({} elements), grey outline: contact area ({} elements); Fx = {} N, Fy = {} N, Mz = {} N·m; leading edge at +x",
         tmax / 1e6,
         t.n_stick(),
         p.normal.n_contact,
-        t.fx,
-        t.fy,
-        t.mz
+        Sig(round_off(t.fx, force_scale)),
+        Sig(round_off(t.fy, force_scale)),
+        Sig(round_off(t.mz, moment_scale))
     );
     heat_map_svg(
         &p.grid,
