@@ -126,17 +126,23 @@ pub fn solve(case: &HertzCase) -> Result<HertzOut> {
     })
 }
 
+/// The elliptic pressure p0 √(1 − u²) along an axis of semi-axis `semi`
+/// \[m, Pa\] as (position \[mm\], pressure \[MPa\]), at u = −cos(πk/200):
+/// points crowd toward the edges ±semi, where the pressure falls with
+/// infinite slope (uniform points left a vertical drop from 0.14 p0 to 0).
+pub fn elliptic_profile(p0: f64, semi: f64) -> Vec<(f64, f64)> {
+    let n = 200;
+    (0..=n)
+        .map(|k| {
+            let u = -(std::f64::consts::PI * k as f64 / n as f64).cos();
+            (u * semi * 1e3, p0 * (1.0 - u * u).max(0.0).sqrt() / 1e6)
+        })
+        .collect()
+}
+
 /// The elliptic pressure p = p0 √(1 − x²/a² − y²/b²) along both axes (Moas 1987, section 4.4).
 pub fn pressure_panel(h: &HertzSolution) -> Panel {
-    let n = 201;
-    let along = |semi: f64| -> Vec<(f64, f64)> {
-        (0..n)
-            .map(|i| {
-                let u = -1.0 + 2.0 * i as f64 / (n - 1) as f64;
-                (u * semi * 1e3, h.p0 * (1.0 - u * u).max(0.0).sqrt() / 1e6)
-            })
-            .collect()
-    };
+    let along = |semi: f64| elliptic_profile(h.p0, semi);
     Panel {
         title: format!(
             "Hertz pressure: a = {:.4} mm, b = {:.4} mm, p0 = {:.1} MPa",

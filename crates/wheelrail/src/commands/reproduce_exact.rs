@@ -194,12 +194,7 @@ fn along(p: &NormalPatch, x_axis: bool) -> Vec<(f64, f64)> {
 
 /// The Hertz pressure along an axis of semi-axis `semi` \[MPa vs mm\].
 fn hertz_along(h: &HertzSolution, semi: f64) -> Vec<(f64, f64)> {
-    (0..=200)
-        .map(|k| {
-            let u = -1.0 + k as f64 / 100.0;
-            (u * semi * 1e3, h.p0 * (1.0 - u * u).max(0.0).sqrt() / 1e6)
-        })
-        .collect()
+    crate::commands::hertz::elliptic_profile(h.p0, semi)
 }
 
 /// Largest penetration and largest gap error in the contact area of a
