@@ -451,7 +451,7 @@ pub fn figure2_svg(table: &ContactTable, title: &str) -> Result<String> {
         Panel {
             title: "contact position on the wheel (profile s, + toward the field side)".into(),
             x_label: "lateral shift y [mm]".into(),
-            y_label: "y_wheel [mm]".into(),
+            y_label: "s on the wheel [mm]".into(),
             series: vec![
                 Series::points("left wheel", pts(Side::Left, &|c| c.y_wheel * mm)),
                 Series::points("right wheel", pts(Side::Right, &|c| c.y_wheel * mm)),
@@ -460,16 +460,16 @@ pub fn figure2_svg(table: &ContactTable, title: &str) -> Result<String> {
         Panel {
             title: "contact position on the rail (profile s, + toward the field side)".into(),
             x_label: "lateral shift y [mm]".into(),
-            y_label: "y_rail [mm]".into(),
+            y_label: "s on the rail [mm]".into(),
             series: vec![
                 Series::points("left rail", pts(Side::Left, &|c| c.y_rail * mm)),
                 Series::points("right rail", pts(Side::Right, &|c| c.y_rail * mm)),
             ],
         },
         Panel {
-            title: "contact angle".into(),
+            title: "contact angle δ".into(),
             x_label: "lateral shift y [mm]".into(),
-            y_label: "delta [deg]".into(),
+            y_label: "δ [°]".into(),
             series: vec![
                 Series::points("left", pts(Side::Left, &|c| c.delta.to_degrees())),
                 Series::points("right", pts(Side::Right, &|c| c.delta.to_degrees())),
@@ -478,9 +478,9 @@ pub fn figure2_svg(table: &ContactTable, title: &str) -> Result<String> {
         Panel {
             title: "rolling-radius difference r_L − r_R".into(),
             x_label: "lateral shift y [mm]".into(),
-            y_label: "delta r [mm]".into(),
+            y_label: "r_L − r_R [mm]".into(),
             series: vec![Series::line(
-                "delta r",
+                "r_L − r_R",
                 table.rows.iter().map(|r| (r.y * mm, r.delta_r * mm)).collect(),
             )],
         },

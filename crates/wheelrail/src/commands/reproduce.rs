@@ -322,9 +322,9 @@ fn geometry_section(
         &[
             "shift y [mm]",
             "wheel",
-            "y_wheel [mm]",
-            "y_rail [mm]",
-            "delta [deg]",
+            "s on the wheel [mm]",
+            "s on the rail [mm]",
+            "contact angle δ [°]",
             "kind",
         ],
         &jump_rows,
