@@ -10,11 +10,13 @@ use anyhow::Result;
 use wheelrail_curving::{ContactKind, SweepVariable};
 use wheelrail_geometry::Side;
 
-/// The abscissa of the plots against the swept variable: its value, label.
+/// The abscissa of the plots against the swept variable. A radius sweep
+/// is drawn against the curvature 1000/R: on a radius axis the small radii,
+/// where the wheelset flanges, would be squeezed against one end.
 fn swept_axis(case: &CurveCase, p: &PointOut) -> f64 {
     match case.curving.sweep.map(|s| s.variable) {
         Some(SweepVariable::Speed) => p.speed,
-        Some(SweepVariable::Radius) => p.radius.unwrap_or(f64::NAN),
+        Some(SweepVariable::Radius) => p.radius.map_or(f64::NAN, |r| 1e3 / r),
         _ => p.cant_deficiency,
     }
 }
@@ -22,7 +24,7 @@ fn swept_axis(case: &CurveCase, p: &PointOut) -> f64 {
 fn swept_label(case: &CurveCase) -> &'static str {
     match case.curving.sweep.map(|s| s.variable) {
         Some(SweepVariable::Speed) => "speed V [m/s]",
-        Some(SweepVariable::Radius) => "curve radius R [m]",
+        Some(SweepVariable::Radius) => "curvature 1000/R [1/km]",
         _ => "cant deficiency φ_D [rad]",
     }
 }
@@ -80,7 +82,7 @@ pub fn panels(
     let mut shift = vec![series(points, "lateral shift x", xf, &|p| p.x.map(|v| v * mm))];
     if let Some(xf_v) = x_f {
         let s = outer.sign() * xf_v * mm;
-        shift.push(Series::line(
+        shift.push(Series::reference(
             "flange contact x_f",
             points.iter().map(|p| (xf(p), s)).collect(),
         ));
@@ -115,9 +117,29 @@ pub fn panels(
             if !any {
                 continue;
             }
-            normal_series.push(series(points, &format!("{wheel} {}", kind_name(kind)), xf, &|p| {
-                normal(p, wheel, kind).map(|v| v * kn)
-            }));
+            // two contacts of a kind on one wheel (the two-point tread
+            // regime): the line is their sum, dots show each
+            let of_kind = |p: &PointOut| p.contacts.iter().filter(|c| c.wheel == wheel && c.kind == kind).count();
+            let two = points.iter().any(|p| p.converged && of_kind(p) > 1);
+            let name = format!("{wheel} {}{}", kind_name(kind), if two { " (total)" } else { "" });
+            normal_series.push(series(points, &name, xf, &|p| normal(p, wheel, kind).map(|v| v * kn)));
+            if two {
+                let each = points
+                    .iter()
+                    .filter(|p| p.converged && of_kind(p) > 1)
+                    .flat_map(|p| {
+                        p.contacts
+                            .iter()
+                            .filter(|c| c.wheel == wheel && c.kind == kind)
+                            .map(|c| (xf(p), c.n * kn))
+                            .collect::<Vec<_>>()
+                    })
+                    .collect();
+                normal_series.push(Series::points(
+                    &format!("{wheel} {}, each of two contacts", kind_name(kind)),
+                    each,
+                ));
+            }
         }
     }
     let normal = vec![Panel {
