@@ -40,6 +40,37 @@ pub struct Outputs {
     stale: Option<fn(&str) -> bool>,
 }
 
+/// The files a command wrote: where, and their names in that folder.
+pub struct Written {
+    pub dir: PathBuf,
+    pub names: Vec<PathBuf>,
+}
+
+impl Written {
+    /// `wrote 3 files to DIR: a.csv, b.svg, c.svg`
+    pub fn line(&self) -> String {
+        let n = self.names.len();
+        let names: Vec<String> = self.names.iter().map(|p| p.display().to_string()).collect();
+        format!(
+            "wrote {n} file{} to {}: {}",
+            if n == 1 { "" } else { "s" },
+            self.dir.display(),
+            names.join(", ")
+        )
+    }
+
+    /// Says which files were written, as a command's last line of output:
+    /// on stdout, or with `--json` (stdout holds only the JSON document) on
+    /// stderr.
+    pub fn tell(&self, json: bool) {
+        if json {
+            eprintln!("{}", self.line());
+        } else {
+            say(self.line());
+        }
+    }
+}
+
 /// A rename done while putting a set in place, to be undone on failure.
 enum Moved {
     /// `dir/name` moved to `backup/name`
@@ -67,14 +98,14 @@ impl Outputs {
         self.stale = Some(stale);
     }
 
-    /// Writes every file under `dir` and, unless `quiet` (for `--json`), says
-    /// on stdout how many and where.
-    pub fn write_and_tell(&self, dir: &Path, quiet: bool) -> Result<()> {
-        let written = self.write_all(dir)?;
-        if !quiet {
-            say(format!("wrote {} files to {}", written.len(), dir.display()));
-        }
-        Ok(())
+    /// Writes the whole set under `dir` or nothing ([`Outputs::write_all`]);
+    /// the result names the files, for [`Written::tell`].
+    pub fn write(&self, dir: &Path) -> Result<Written> {
+        self.write_all(dir)?;
+        Ok(Written {
+            dir: dir.to_path_buf(),
+            names: self.files.iter().map(|(n, _)| n.clone()).collect(),
+        })
     }
 
     /// Writes the whole set under `dir` or, on failure, nothing (module
@@ -429,6 +460,20 @@ mod tests {
         );
         let e = anyhow::anyhow!("cause").context("middle").context("top");
         assert_eq!(error_text(&e), "top: middle: cause");
+    }
+
+    #[test]
+    fn the_written_line_names_every_file() {
+        let w = Written {
+            dir: PathBuf::from("out/x"),
+            names: vec![PathBuf::from("a.csv"), PathBuf::from("b.svg")],
+        };
+        assert_eq!(w.line(), "wrote 2 files to out/x: a.csv, b.svg");
+        let one = Written {
+            dir: PathBuf::from("d"),
+            names: vec![PathBuf::from("a.csv")],
+        };
+        assert_eq!(one.line(), "wrote 1 file to d: a.csv");
     }
 
     #[test]

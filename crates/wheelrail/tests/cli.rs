@@ -1291,3 +1291,74 @@ fn every_class_of_bad_input_exits_1_naming_its_key() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("Usage"));
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// Issue #15: every command names the files it wrote, as its last line of
+/// output (stdout; with `--json` stderr, stdout holding only the JSON),
+/// each name one of the files in the output folder and every file named;
+/// every command's JSON is pretty-printed (geometry's was one 250 KB line).
+#[test]
+fn every_command_names_its_files_last_and_pretty_prints_json() {
+    let d = tmp("names_files");
+    let curve = d.join("curve2.toml");
+    let text = std::fs::read_to_string(repo().join("examples/mbench_curving.toml")).unwrap();
+    std::fs::write(&curve, text.replace("points = 30", "points = 2")).unwrap();
+    let commands: Vec<(&str, Vec<&str>)> = vec![
+        ("hertz", vec!["hertz", "examples/thesis_ex1_hertz.toml"]),
+        ("creep", vec!["creep", "examples/thesis_ex1_creep.toml"]),
+        ("geometry", vec!["geometry", "examples/mbench_s1002_uic60.toml"]),
+        ("contact", vec!["contact", "examples/thesis_ex1_exact.toml"]),
+        ("curve", vec!["curve", curve.to_str().unwrap()]),
+        ("profile", vec!["profile", "UIC60"]),
+    ];
+    for (name, args) in &commands {
+        for as_json in [false, true] {
+            let out = d.join(format!("{name}-{as_json}"));
+            let mut all = args.clone();
+            let out_s = out.to_str().unwrap().to_string();
+            all.extend(["--out", out_s.as_str()]);
+            if as_json {
+                all.push("--json");
+            }
+            let o = run(&all);
+            assert!(o.status.success(), "{name}: {}", String::from_utf8_lossy(&o.stderr));
+            let (stdout, stderr) = (String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+            let last = if as_json {
+                stderr.lines().last()
+            } else {
+                stdout.lines().last()
+            }
+            .unwrap_or_default();
+            let prefix = format!("to {}: ", out.display());
+            assert!(
+                last.starts_with("wrote ") && last.contains(&prefix),
+                "{name} {as_json}: {last}"
+            );
+            let mut named: Vec<&str> = last.split_once(&prefix).unwrap().1.split(", ").collect();
+            named.sort();
+            let mut on_disk: Vec<String> = std::fs::read_dir(&out)
+                .unwrap()
+                .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                .collect();
+            on_disk.sort();
+            assert_eq!(named, on_disk, "{name}: the files named are the files written");
+            if as_json {
+                let v: serde_json::Value = serde_json::from_str(&stdout).expect("stdout is one JSON document");
+                assert!(!v.is_null());
+                assert!(stdout.lines().count() > 3, "{name}: JSON pretty-printed");
+                assert!(stdout.lines().all(|l| l.len() < 2000), "{name}: no huge JSON line");
+            }
+        }
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// `creep --help` lists every creep model by the name the case file uses.
+#[test]
+fn creep_help_lists_every_model() {
+    let o = run(&["creep", "--help"]);
+    assert!(o.status.success());
+    let help = String::from_utf8_lossy(&o.stdout);
+    for model in ["linear", "heuristic", "fastsim", "polach", "exact", "table"] {
+        assert!(help.contains(model), "{model}: {help}");
+    }
+}

@@ -893,13 +893,14 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     let all: Vec<PatchTotals> = results.iter().map(|r| totals(&case, r)).collect();
     warn_plausibility(&file, &case, &results, &all);
     let dir = common.out_dir(&path.to_string_lossy());
-    files.write_and_tell(&dir, common.json)?;
+    let written = files.write(&dir)?;
     if common.json {
         if matches!(case.gap, GapKind::Profiles { .. }) {
             say(serde_json::to_string_pretty(&all)?);
         } else {
             say(serde_json::to_string_pretty(&all[0])?);
         }
+        written.tell(true);
         return Ok(());
     }
     if let Some(t) = &case.title {
@@ -946,5 +947,6 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
             t.iterations_normal, t.iterations_tangential
         ));
     }
+    written.tell(false);
     Ok(())
 }

@@ -812,9 +812,10 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     bar.finish_and_clear();
     let files = outputs(&case, &evals)?;
     let dir = common.out_dir(&path.to_string_lossy());
-    files.write_all(&dir)?;
+    let written = files.write(&dir)?;
     if common.json {
         say(serde_json::to_string_pretty(&evals)?);
+        written.tell(true);
         return Ok(());
     }
     let p = &case.patch;
@@ -873,6 +874,6 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
             "({n} points per model; first, middle and last shown; all in creep.csv)"
         ));
     }
-    say(format!("wrote {} files to {}", files.into_files().len(), dir.display()));
+    written.tell(false);
     Ok(())
 }

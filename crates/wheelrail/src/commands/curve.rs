@@ -242,13 +242,13 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     }
     let files = outputs(&case, &prepared, &points)?;
     let dir = common.out_dir(&path.to_string_lossy());
-    files.write_all(&dir)?;
+    let written = files.write(&dir)?;
     if common.json {
         say(serde_json::to_string_pretty(&points)?);
     } else {
         print_text(&case, &prepared, &points);
-        say(format!("wrote {} files to {}", files.into_files().len(), dir.display()));
     }
+    written.tell(common.json);
     if more_than_half_failed(failed.len(), points.len()) {
         bail!(
             "{}: {} of {} operating points did not converge, more than half: the sweep mostly lies where the model finds no steady state; the converged points are written to {}{newton_hint}",

@@ -495,7 +495,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     let table = &out.table;
     warn_conicity_amplitude(table);
     warn_flange_tip(&case, table);
-    {
+    let written = {
         let dir = common.out_dir(&path.to_string_lossy());
         let mut files = Outputs::default();
         csv_files(table, &mut files)?;
@@ -503,13 +503,15 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
             "geometry.svg",
             figure2_svg(table, geometry.title.as_deref().unwrap_or("contact geometry"))?,
         );
-        files.write_and_tell(&dir, common.json)?;
-    }
+        files.write(&dir)?
+    };
     if common.json {
-        say(serde_json::to_string(&out)?);
+        // pretty-printed like every command's JSON (one 250 KB line before)
+        say(serde_json::to_string_pretty(&out)?);
     } else {
         print_text(&geometry, table, &out.fit);
     }
+    written.tell(common.json);
     Ok(())
 }
 

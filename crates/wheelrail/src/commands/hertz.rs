@@ -208,7 +208,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
             out.hertz.p0 / g
         );
     }
-    {
+    let written = {
         let dir = common.out_dir(&path.to_string_lossy());
         let h = &out.hertz;
         let k = &out.kalker;
@@ -257,13 +257,14 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
         ];
         files.add("hertz.csv", csv_string(&header, &[row])?);
         files.add("hertz_pressure.svg", panel_svg(&pressure_panel(h), 800, 450)?);
-        files.write_and_tell(&dir, common.json)?;
-    }
+        files.write(&dir)?
+    };
     if common.json {
         say(serde_json::to_string_pretty(&out)?);
     } else {
         print_text(&out);
     }
+    written.tell(common.json);
     Ok(())
 }
 

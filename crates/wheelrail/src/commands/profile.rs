@@ -75,7 +75,7 @@ pub fn run(spec: &str, smoothing: f64, common: &CommonArgs) -> Result<()> {
     };
 
     let mut out = Outputs::default();
-    {
+    let written = {
         let dir = common.out_dir_with_extension(spec);
         let stem = Path::new(spec)
             .file_stem()
@@ -116,8 +116,8 @@ pub fn run(spec: &str, smoothing: f64, common: &CommonArgs) -> Result<()> {
             format!("{stem}.svg"),
             stacked_svg(profile.name(), &[shape, curv], 900, 380)?,
         );
-        out.write_and_tell(&dir, common.json)?;
-    }
+        out.write(&dir)?
+    };
     if common.json {
         say(serde_json::to_string_pretty(&summary)?);
     } else {
@@ -138,5 +138,6 @@ pub fn run(spec: &str, smoothing: f64, common: &CommonArgs) -> Result<()> {
         }
         say(format!("smoothing    {} mm", smoothing * 1e3));
     }
+    written.tell(common.json);
     Ok(())
 }
