@@ -106,12 +106,33 @@ fn outputs_are_written_where_asked() {
 fn reproduce_writes_the_report() {
     let d = tmp("report");
     let report = d.join("report");
-    let o = run(&["reproduce", "--out", report.to_str().unwrap()]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = run(&["reproduce", "--json", "--out", report.to_str().unwrap()]);
+    let v = json(&o);
     let html = std::fs::read_to_string(report.join("index.html")).unwrap();
     assert!(html.contains("Example #1") && html.contains("Figure 2"));
     for f in ["ex1_pressure.svg", "fig2_geometry.svg"] {
         assert!(html.contains(f) && report.join(f).exists(), "{f}");
+    }
+    // issue #15: the JSON holds the curving sections' numbers too
+    let curving = &v["curving"];
+    assert_eq!(curving["conclusions"].as_array().map(Vec::len), Some(5));
+    for case in ["case1", "case2", "case1_at_thesis_radius"] {
+        assert!(curving[case].as_array().is_some_and(|a| !a.is_empty()), "{case}");
+    }
+    assert!(v["curving_patches"]["profiles"]
+        .as_array()
+        .is_some_and(|a| !a.is_empty()));
+    assert!(v["creep_table"]["curving"].as_array().is_some_and(|a| a.len() == 3));
+    // a table of contents; every figure numbered once, in order
+    assert!(html.contains("<nav class=\"toc\">"));
+    let figures = html.matches("<figure id=\"fig").count();
+    assert!(figures >= 19, "{figures} figures");
+    for n in 1..=figures {
+        assert_eq!(html.matches(&format!("<b>Figure {n}.</b>")).count(), 1, "Figure {n}");
+    }
+    // text for a reader, not about the project's workflow
+    for workflow in ["project issue", "a later issue", "of [hertz]"] {
+        assert!(!html.contains(workflow), "{workflow}");
     }
     // no temporary folder left beside it
     let left: Vec<_> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name()).collect();

@@ -7,9 +7,9 @@
 
 use crate::case::CaseFile;
 use crate::commands::{creep, geometry, hertz};
-use crate::output::{say, Outputs};
+use crate::output::{say, Outputs, Written};
 use crate::plot::{panel_svg, Series};
-use crate::report::{Comparison, Report};
+use crate::report::{Comparison, Report, Unit};
 use crate::thesis;
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -22,9 +22,9 @@ const EX1_CASE: &str = include_str!("../../../../examples/thesis_ex1_hertz.toml"
 const MBENCH_CASE: &str = include_str!("../../../../examples/mbench_s1002_uic60.toml");
 const EX1_CREEP_CASE: &str = include_str!("../../../../examples/thesis_ex1_creep.toml");
 
-/// What `--json` prints.
+/// What `--json` prints: every number the report shows, SI.
 #[derive(Serialize)]
-struct ReproduceOut {
+struct ReproduceOut<'a> {
     example1: hertz::HertzOut,
     example1_comparisons: Vec<Comparison>,
     mbench_geometry: GeometrySummary,
@@ -32,6 +32,76 @@ struct ReproduceOut {
     figure7: Vec<creep::Evaluation>,
     figure7_comparisons: Vec<Comparison>,
     exact: crate::commands::reproduce_exact::ExactOut,
+    /// section 5.4: the two curving cases and the conclusions
+    curving: crate::commands::reproduce_curving::CurvingOut,
+    /// curving on Hertz ellipses and on the profiles' patches
+    curving_patches: &'a crate::commands::reproduce_patches::PatchRuns,
+    /// the creep table against the exact theory, and curving with it
+    creep_table: TableOut<'a>,
+}
+
+/// The creep-table section's numbers: each sweep's abscissa and, per
+/// model, Fx/(μN), Fy/(μN) and Mz over the full-slip spin moment (null
+/// where a model gives none); the curving runs with their time per point.
+#[derive(Serialize)]
+struct TableOut<'a> {
+    figure7: SweepOut<'a>,
+    spin: SweepOut<'a>,
+    curving: Vec<CurveRunOut<'a>>,
+}
+
+#[derive(Serialize)]
+struct SweepOut<'a> {
+    /// ξ of the Figure 7 sweep, φ [1/m] of the spin sweep
+    abscissa: &'a [f64],
+    models: Vec<SweepModelOut<'a>>,
+}
+
+#[derive(Serialize)]
+struct SweepModelOut<'a> {
+    model: &'a str,
+    fx_over_mu_n: Vec<f64>,
+    fy_over_mu_n: Vec<f64>,
+    mz_over_full_slip: Vec<Option<f64>>,
+}
+
+#[derive(Serialize)]
+struct CurveRunOut<'a> {
+    model: &'a str,
+    seconds_per_point: f64,
+    points: &'a [crate::commands::curve::PointOut],
+}
+
+fn sweep_out(s: &crate::commands::reproduce_table::Sweep) -> SweepOut<'_> {
+    SweepOut {
+        abscissa: &s.x,
+        models: s
+            .models
+            .iter()
+            .map(|(name, v)| SweepModelOut {
+                model: name,
+                fx_over_mu_n: v.iter().map(|f| f[0]).collect(),
+                fy_over_mu_n: v.iter().map(|f| f[1]).collect(),
+                mz_over_full_slip: v.iter().map(|f| f[2].is_finite().then_some(f[2])).collect(),
+            })
+            .collect(),
+    }
+}
+
+fn table_out(t: &crate::commands::reproduce_table::TableResults) -> TableOut<'_> {
+    TableOut {
+        figure7: sweep_out(&t.figure7),
+        spin: sweep_out(&t.spin),
+        curving: t
+            .curving
+            .iter()
+            .map(|c| CurveRunOut {
+                model: &c.model,
+                seconds_per_point: c.seconds,
+                points: &c.points,
+            })
+            .collect(),
+    }
 }
 
 #[derive(Serialize)]
@@ -91,9 +161,10 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
         &mut report,
         &mut files,
     )?;
-    let f7_rows = figure7_section(&f7_case, &f7, &mut report, &mut files)?;
+    let f7_rows = figure7_section(&f7_case, &f7, exact.table1_reference(), &mut report, &mut files)?;
     let exact_out = crate::commands::reproduce_exact::sections(&exact, &f7_case, &f7, &mut report, &mut files)?;
-    crate::commands::reproduce_curving::section(&mut report, &mut files).context("section 5.4, steady curving")?;
+    let curving =
+        crate::commands::reproduce_curving::section(&mut report, &mut files).context("section 5.4, steady curving")?;
     crate::commands::reproduce_patches::section(&patch_runs, &mut report, &mut files)
         .context("curving on the profiles' contact patches")?;
     crate::commands::reproduce_table::section(&table_results, &mut report, &mut files)
@@ -104,7 +175,7 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
         "Every example of E. Moas, Investigation of the Finite Element Method for Computing Wheel/Rail Contact Forces in Steady Curving (M.S. thesis, Virginia Tech, 1987), that wheelrail can compute so far, regenerated from built-in defaults (the case files in examples/). SI inside; thesis units shown where the thesis uses them.",
     );
     files.add("index.html", html);
-    write_report(&files, &dir)?;
+    let written = write_report(&files, &dir)?;
     bar.inc(1);
     bar.finish_and_clear();
 
@@ -124,109 +195,71 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
             figure7: f7,
             figure7_comparisons: f7_rows,
             exact: exact_out,
+            curving,
+            curving_patches: &patch_runs,
+            creep_table: table_out(&table_results),
         };
         say(serde_json::to_string_pretty(&o)?);
     } else {
-        say(format!("wrote {}", dir.join("index.html").display()));
+        say(format!("report: {}", dir.join("index.html").display()));
     }
+    written.tell(json);
     Ok(())
 }
 
-/// Writes the report's files into `dir` (created if missing), each file
-/// whole or not at all; nothing else in `dir` is touched.
-fn write_report(files: &Outputs, dir: &Path) -> Result<()> {
+/// Writes the report's files into `dir` (created if missing), the whole
+/// set or none; nothing else in `dir` is touched.
+fn write_report(files: &Outputs, dir: &Path) -> Result<Written> {
     if dir.exists() && !dir.is_dir() {
         anyhow::bail!("--out {}: exists and is not a folder", dir.display());
     }
-    files.write_all(dir)?;
-    Ok(())
+    files.write(dir)
 }
 
 fn example1_section(o: &hertz::HertzOut, report: &mut Report, files: &mut Outputs) -> Result<Vec<Comparison>> {
     let h = &o.hertz;
     let k = &o.kalker;
-    report.heading("Example #1 (section 4.4): Hertzian contact of two perpendicular cylinders");
-    report.para("R1 = 16.5 in (rolling direction), R2' = 10 in (lateral), the other radii infinite; P = 3500 lbf; steel E = 30e6 psi, ν = 0.30 for both bodies. The thesis reads the Hertz factors k, c_b and c_σ off Boresi's graphs (Figure 5); wheelrail solves the eccentricity equation exactly with Carlson's elliptic integrals. The reference column is an independent mpmath quadrature of the defining Hertz integrals (data/reference/hertz_mpmath.py).");
-    let src = Some("mpmath quadrature of the Hertz integrals (data/reference/hertz_mpmath.out)".to_string());
+    report.heading("Example #1: Hertzian contact of two perpendicular cylinders (thesis §4.4)");
+    report.para("R1 = 419.1 mm (16.5 in) in the rolling direction, R2' = 254 mm (10 in) laterally, the other radii infinite; P = 15.569 kN (3500 lbf); steel, E = 206.84 GPa (30e6 psi) and ν = 0.30, for both bodies. The thesis reads the Hertz factors k, c_b and c_σ off Boresi's graphs (Figure 5); wheelrail solves the eccentricity equation exactly with Carlson's elliptic integrals. The reference column is an independent mpmath quadrature of the defining Hertz integrals (data/reference/hertz_mpmath.py).");
+    let src = "mpmath quadrature of the Hertz integrals (data/reference/hertz_mpmath.out)";
+    let boussinesq = "Boussinesq superposition by quadrature (data/reference/hertz_axis_boussinesq.out)";
     let rows = vec![
-        Comparison {
-            quantity: "a, semi-axis along x [in]".into(),
-            ours: h.a / INCH,
-            thesis: Some(thesis::EX1_A_IN),
-            reference: Some(thesis::EX1_MPMATH_A_M / INCH),
-            reference_source: src.clone(),
-        },
-        Comparison {
-            quantity: "b, semi-axis along y [in]".into(),
-            ours: h.b / INCH,
-            thesis: Some(thesis::EX1_B_IN),
-            reference: Some(thesis::EX1_MPMATH_B_M / INCH),
-            reference_source: src.clone(),
-        },
-        Comparison {
-            quantity: "σmax = p0 [ksi]".into(),
-            ours: h.p0 / (1e3 * PSI),
-            thesis: Some(thesis::EX1_SIGMA_MAX_KSI),
-            reference: Some(thesis::EX1_MPMATH_P0_PA / (1e3 * PSI)),
-            reference_source: src.clone(),
-        },
-        Comparison {
-            quantity: "approach [in]".into(),
-            ours: h.approach / INCH,
-            thesis: None,
-            reference: Some(thesis::EX1_MPMATH_APPROACH_M / INCH),
-            reference_source: src,
-        },
-        Comparison {
-            quantity: "Δ = (1/(A+B))·Σ(1−ν²)/E [in³/lbf] (eq. 2.6)".into(),
-            ours: delta_thesis(o),
-            thesis: Some(thesis::EX1_DELTA_IN3_PER_LB),
-            reference: None,
-            reference_source: None,
-        },
-        Comparison {
-            quantity: "a/b".into(),
-            ours: h.g,
-            thesis: Some(thesis::EX1_A_IN / thesis::EX1_B_IN),
-            reference: Some(thesis::EX1_MPMATH_A_M / thesis::EX1_MPMATH_B_M),
-            reference_source: Some("ratio of the rows above".into()),
-        },
-        Comparison {
-            quantity: "τmax [ksi]".into(),
-            ours: h.tau_max / (1e3 * PSI),
-            thesis: None,
-            reference: Some(thesis::EX1_BOUSSINESQ_TAU_MAX_PA / (1e3 * PSI)),
-            reference_source: Some(
-                "Boussinesq superposition by quadrature (data/reference/hertz_axis_boussinesq.out)".into(),
+        Comparison::new("a, semi-axis along x", Unit::MM_IN, h.a)
+            .thesis(thesis::EX1_A_IN * INCH)
+            .reference(thesis::EX1_MPMATH_A_M, src),
+        Comparison::new("b, semi-axis along y", Unit::MM_IN, h.b)
+            .thesis(thesis::EX1_B_IN * INCH)
+            .reference(thesis::EX1_MPMATH_B_M, src),
+        Comparison::new("σmax = p0", Unit::MPA_KSI, h.p0)
+            .thesis(thesis::EX1_SIGMA_MAX_KSI * 1e3 * PSI)
+            .reference(thesis::EX1_MPMATH_P0_PA, src),
+        Comparison::new("approach", Unit::MM_IN, h.approach).reference(thesis::EX1_MPMATH_APPROACH_M, src),
+        Comparison::new(
+            "Δ = (1/(A+B))·Σ(1−ν²)/E (eq. 2.6)",
+            Unit::M3_PER_N_IN3_PER_LBF,
+            delta_si(o),
+        )
+        .thesis(thesis::EX1_DELTA_IN3_PER_LB / Unit::M3_PER_N_IN3_PER_LBF.thesis_factor),
+        Comparison::new("a/b", Unit::NONE, h.g)
+            .thesis(thesis::EX1_A_IN / thesis::EX1_B_IN)
+            .reference(
+                thesis::EX1_MPMATH_A_M / thesis::EX1_MPMATH_B_M,
+                "ratio of the rows above",
             ),
-        },
-        Comparison {
-            quantity: "depth of τmax [in]".into(),
-            ours: h.z_tau_max / INCH,
-            thesis: None,
-            reference: Some(thesis::EX1_BOUSSINESQ_Z_TAU_MAX_M / INCH),
-            reference_source: Some(
-                "Boussinesq superposition by quadrature (data/reference/hertz_axis_boussinesq.out)".into(),
-            ),
-        },
-        Comparison {
-            quantity: "τoct max [ksi]".into(),
-            ours: h.tau_oct_max / (1e3 * PSI),
-            thesis: None,
-            reference: Some(thesis::EX1_BOUSSINESQ_TAU_OCT_PA / (1e3 * PSI)),
-            reference_source: Some(
-                "Boussinesq superposition by quadrature (data/reference/hertz_axis_boussinesq.out)".into(),
-            ),
-        },
+        Comparison::new("τmax", Unit::MPA_KSI, h.tau_max).reference(thesis::EX1_BOUSSINESQ_TAU_MAX_PA, boussinesq),
+        Comparison::new("depth of τmax", Unit::MM_IN, h.z_tau_max)
+            .reference(thesis::EX1_BOUSSINESQ_Z_TAU_MAX_M, boussinesq),
+        Comparison::new("τoct max", Unit::MPA_KSI, h.tau_oct_max)
+            .reference(thesis::EX1_BOUSSINESQ_TAU_OCT_PA, boussinesq),
     ];
     report.comparisons(&rows);
     report.para(&format!(
         "The thesis' a is 3 % high because its graph-read k = 0.70 stands for the exact b/a = {:.4}; b and σmax agree within the graphs' reading precision. Kalker's linear coefficients at g = a/b = {:.4}, ν = {:.2} (Kalker 1990, Table E.3, interpolated): C11 = {:.4}, C22 = {:.4}, C23 = {:.4}; C33 is not tabulated in our source and comes with the exact half-space solver. Creep-force matrix (eq. 2.12, force on the wheel = −f·creepage): f11 = c²GC22 = {:.4e} N, f12 = c³GC23 = {:.4e} N m, f33 = c²GC11 = {:.4e} N, with c = √(ab) = {:.4} mm and G = {:.2} GPa.",
         h.b / h.a, h.g, k.nu, k.coefficients.c11, k.coefficients.c22, k.coefficients.c23, k.matrix.f11, k.matrix.f12, k.matrix.f33, h.c * 1e3, k.g_modulus / 1e9
     ));
-    // Figure 19 analogue: the pressure along both axes, ours and the thesis' graph-read ellipse.
+    // the pressure along both axes, ours and the ellipse of the thesis' graph-read values
     let mut panel = hertz::pressure_panel(h);
-    panel.title = "Figure 19 analogue: Hertz pressure of Example #1 along the axes".into();
+    panel.title = "Example #1: Hertz pressure along the axes, exact and from the thesis' graph-read a, b, σmax".into();
     let thesis_p0 = thesis::EX1_SIGMA_MAX_KSI * 1e3 * PSI / 1e6;
     let ellipse = |semi_in: f64| -> Vec<(f64, f64)> {
         (0..=40)
@@ -243,14 +276,13 @@ fn example1_section(o: &hertz::HertzOut, report: &mut Report, files: &mut Output
         .series
         .push(Series::points("thesis values, along y", ellipse(thesis::EX1_B_IN)));
     files.add("ex1_pressure.svg", panel_svg(&panel, 900, 500)?);
-    report.figure("ex1_pressure.svg", "Pressure p = p0 √(1 − x²/a² − y²/b²) along the rolling (x) and lateral (y) axes: wheelrail's exact solution (lines) and the ellipse of the thesis' graph-read a, b, σmax (dots).");
+    report.figure("ex1_pressure.svg", "Example #1, Hertz pressure p = p0 √(1 − x²/a² − y²/b²) along the rolling (x) and lateral (y) axes: wheelrail's exact solution (lines) and the ellipse of the thesis' graph-read a, b, σmax (dots). Look at the x axis: the thesis' a is 3 % wide of the exact one.");
     Ok(rows)
 }
 
-/// The thesis' Δ of eq. 2.6 in its units, in³/lbf: (1/(A+B))·((1−ν₁²)/E₁ + (1−ν₂²)/E₂) = 1/((A+B)E*).
-fn delta_thesis(o: &hertz::HertzOut) -> f64 {
-    let delta_si = 1.0 / ((o.curvature_a + o.curvature_b) * o.hertz.e_star); // m³/N
-    delta_si / (INCH * INCH * INCH) * wheelrail_core::units::LBF
+/// The thesis' Δ of eq. 2.6 \[m³/N\]: (1/(A+B))·((1−ν₁²)/E₁ + (1−ν₂²)/E₂) = 1/((A+B)E*).
+fn delta_si(o: &hertz::HertzOut) -> f64 {
+    1.0 / ((o.curvature_a + o.curvature_b) * o.hertz.e_star)
 }
 
 fn geometry_section(
@@ -259,7 +291,7 @@ fn geometry_section(
     report: &mut Report,
     files: &mut Outputs,
 ) -> Result<Vec<Comparison>> {
-    report.heading("Figure 2 analogue (section 2.1): roll angle and contact positions against lateral shift");
+    report.heading("Contact geometry: roll angle and contact positions against lateral shift (thesis §2.1, Figure 2)");
     report.para("The thesis' pair (new CNA 33-inch wheel on new AREA 132-lb rail) is not available as profile data; wheelrail uses the Manchester contact benchmark pair instead: S1002 wheels on UIC60 rails (1:40 cant, already in the benchmark's rail file), gauge 1435 mm, flange-back distance 1360 mm, nominal radius 460 mm. Rigid wheelset on rigid rails in the vertical plane, no yaw. Positive shift is toward the left rail (docs/conventions.md).");
     files.add("fig2_geometry.svg", geometry::figure2_svg(table, title)?);
     let mut csv = Outputs::default();
@@ -267,40 +299,37 @@ fn geometry_section(
     for (name, contents) in csv.into_files() {
         files.add(name, contents);
     }
-    report.figure("fig2_geometry.svg", "Roll angle, contact positions on wheel and rail (profile coordinate s, positive toward the field side), contact angle and rolling-radius difference against lateral shift; one dot per contact point, so two-point contact shows two dots. Tables: geometry_rows.csv, geometry_contacts.csv.");
+    report.figure("fig2_geometry.svg", "Analogue of the thesis' Figure 2 for S1002/UIC60: roll angle, contact positions on wheel and rail (profile coordinate s, positive toward the field side), contact angle and rolling-radius difference against lateral shift; one dot per contact point, so two-point contact shows two dots. Tables: geometry_rows.csv, geometry_contacts.csv.");
     let mm = 1e3;
-    let mut rows = vec![Comparison {
-        quantity: "flange-contact shift x_f, toward the left [mm]".into(),
-        ours: table.x_f_left.unwrap_or(f64::NAN) * mm,
-        thesis: None,
-        reference: None,
-        reference_source: None,
-    }];
-    rows.push(Comparison {
-        quantity: "flange-contact shift x_f, toward the right [mm]".into(),
-        ours: table.x_f_right.unwrap_or(f64::NAN) * mm,
-        thesis: None,
-        reference: None,
-        reference_source: None,
-    });
+    let mut rows = vec![
+        Comparison::new(
+            "flange-contact shift x_f, toward the left",
+            Unit::MM,
+            table.x_f_left.unwrap_or(f64::NAN),
+        ),
+        Comparison::new(
+            "flange-contact shift x_f, toward the right",
+            Unit::MM,
+            table.x_f_right.unwrap_or(f64::NAN),
+        ),
+    ];
     let left_jumps: Vec<&Jump> = table.jumps.iter().filter(|j| j.shift > 0.0).collect();
     for (i, j) in left_jumps.iter().enumerate() {
-        let outside = thesis::MBENCH_JUMPS_M
+        // the rough positions known for this pair beforehand, as a check by eye
+        let expected = thesis::MBENCH_JUMPS_M
             .get(i)
-            .map(|v| format!(" (project issue #4 says roughly {:.2} mm)", v * mm))
+            .map(|v| format!(" (expected near {:.2} mm)", v * mm))
             .unwrap_or_default();
-        rows.push(Comparison {
-            quantity: format!(
-                "contact-point jump {} toward the left [mm]{}{}",
+        rows.push(Comparison::new(
+            format!(
+                "contact-point jump {} toward the left{}{}",
                 i + 1,
                 if j.flange { ", flange" } else { "" },
-                outside
+                expected
             ),
-            ours: j.shift * mm,
-            thesis: None,
-            reference: None,
-            reference_source: None,
-        });
+            Unit::MM,
+            j.shift,
+        ));
     }
     report.comparisons(&rows);
     let jump_rows: Vec<Vec<String>> = table
@@ -330,7 +359,7 @@ fn geometry_section(
         &jump_rows,
     );
     report.para(&format!(
-        "Every jump of a contact point in ±{4:.0} mm is listed above; each row reads outward from the centred position (before → after, as the wheelset is pushed toward that side). The thesis' x_f = {0:.4} ft = {1:.3} mm belongs to its CNA/AREA 132 pair and is not comparable with the S1002/UIC60 value. Equivalent conicity by harmonic linearisation at {2:.1} mm amplitude: {3:.4}.",
+        "Every jump of a contact point in ±{4:.0} mm is listed above; each row reads outward from the centred position (before → after, as the wheelset is pushed toward that side). The thesis' x_f = {1:.3} mm ({0:.4} ft) belongs to its CNA/AREA 132 pair and is not comparable with the S1002/UIC60 value. Equivalent conicity by harmonic linearisation at {2:.1} mm amplitude: {3:.4}.",
         thesis::XF_FT,
         thesis::XF_FT * FOOT * mm,
         table.conicity_amplitude * mm,
@@ -341,18 +370,21 @@ fn geometry_section(
 }
 
 /// Figure 7 analogue: every creep model on the Example #1 contact, μ = 0.65,
-/// ξ from 0 to 0.01, beside the thesis' finite-element values (Table 1).
+/// ξ from 0 to 0.01, beside the thesis' finite-element values (Table 1);
+/// at ξ = 0.001 each model against the exact theory (`exact_reference`:
+/// its grid and F/(μN)).
 fn figure7_section(
     case: &creep::CreepCase,
     evals: &[creep::Evaluation],
+    exact_reference: (usize, f64),
     report: &mut Report,
     files: &mut Outputs,
 ) -> Result<Vec<Comparison>> {
-    report.heading("Figure 7 analogue (section 2.3): saturation of the creep-force models");
+    report.heading("Saturation of the creep-force models (thesis §2.3, Figure 7)");
     let p = &case.patch;
     let mu_n = case.friction * p.normal_load;
     report.para(&format!(
-        "The Example #1 contact (a = {:.4} mm, b = {:.4} mm, N = 3500 lbf = {:.1} N, steel E = 30e6 psi, ν = 0.3) rolling with longitudinal creepage ξ = 0 … 0.01 at μ = {} (μN = {:.1} N). Kalker's coefficients at a/b = {:.4}: C11 = {:.4}, C22 = {:.4}, C23 = {:.4}. The thesis' Figure 7 (after Davila 1986) shows the models for a contact it does not specify; here the comparison is drawn for the thesis' own Example #1 contact, the one its rolling finite-element runs used (Example #3). Abscissa: the normalised creepage c²GC11 ξ/(μN), the linear theory's force over μN, so the linear theory is the diagonal and the heuristic law saturates at 3. FASTSIM on a {}×{} grid.",
+        "The Example #1 contact (a = {:.4} mm, b = {:.4} mm, N = {:.1} N (3500 lbf), steel E = 206.84 GPa (30e6 psi), ν = 0.3) rolling with longitudinal creepage ξ = 0 … 0.01 at μ = {} (μN = {:.1} N). Kalker's coefficients at a/b = {:.4}: C11 = {:.4}, C22 = {:.4}, C23 = {:.4}. The thesis' Figure 7 (after Davila 1986) shows the models for a contact it does not specify; here the comparison is drawn for the thesis' own Example #1 contact, the one its rolling finite-element runs used (Example #3). Abscissa: the normalised creepage c²GC11 ξ/(μN), the linear theory's force over μN, so the linear theory is the diagonal and the heuristic law saturates at 3. FASTSIM on a {}×{} grid.",
         p.a * 1e3,
         p.b * 1e3,
         p.normal_load,
@@ -365,14 +397,14 @@ fn figure7_section(
         case.fastsim.grid.nx,
         case.fastsim.grid.ny,
     ));
-    let title = "Figure 7 analogue: −Fx/(μN) against normalised creepage, Example #1 contact, μ = 0.65";
+    let title = "Creep-force saturation, Example #1 contact, μ = 0.65: −Fx/(μN) against the normalised creepage (thesis Figure 7)";
     files.add(
         "figure7_creep_saturation.svg",
         panel_svg(&creep::saturation_panel(evals, case, title), 900, 600)?,
     );
     report.figure(
         "figure7_creep_saturation.svg",
-        "Normalised longitudinal creep force of the four models against the normalised creepage.",
+        "Analogue of the thesis' Figure 7: normalised longitudinal creep force of the four models against the normalised creepage. The linear theory is the diagonal; the saturating models part from it once the contact slips, near 0.3 on the abscissa, and reach Coulomb's limit 1.",
     );
     if let Some(field) = case.traction_map()? {
         let c = case.map_creepage;
@@ -406,15 +438,15 @@ fn figure7_section(
         Ok(-m.forces(&input)?.fx / mu_n)
     };
     let linear = single("linear")?;
+    // the reference: Kalker's exact theory on its finest grid (the exact-theory section)
+    let (grid, exact_value) = exact_reference;
+    let source = format!("Kalker's exact theory, {grid}×{grid} elements (section \"The creep-force models against Kalker's exact theory\")");
     let mut rows = Vec::new();
-    for name in ["heuristic", "fastsim", "polach"] {
-        rows.push(Comparison {
-            quantity: format!("F/(μN) at ξ = {xi}: {name} (reference: Kalker's linear theory)"),
-            ours: single(name)?,
-            thesis: None,
-            reference: Some(linear),
-            reference_source: Some("Kalker's linear theory, c²GC11 ξ/(μN)".into()),
-        });
+    for name in ["linear", "heuristic", "fastsim", "polach"] {
+        rows.push(
+            Comparison::new(format!("F/(μN) at ξ = {xi}: {name}"), Unit::NONE, single(name)?)
+                .reference(exact_value, source.clone()),
+        );
     }
     report.comparisons(&rows);
     // the thesis' finite-element values as context: a different model, not a reproduction
@@ -432,9 +464,14 @@ fn figure7_section(
     for name in ["linear", "heuristic", "fastsim", "polach"] {
         table.push(vec![format!("wheelrail {name}"), format!("{:.4}", single(name)?)]);
     }
+    table.push(vec![
+        format!("wheelrail exact theory, {grid}×{grid} elements"),
+        format!("{exact_value:.4}"),
+    ]);
     report.table(&["model at ξ = 0.001", "F/(μN)"], &table);
     report.para(&format!(
-        "At ξ = {xi} the linear theory gives F/(μN) = {linear:.4}; the saturating models lie below it, as they must. The thesis' finite-element model reached 0.0371 and 0.2500 for stiffness in stick 1e7 and 1e8 and did not converge above: the penalty compliance in stick made it too soft. (The thesis calls these \"normalized creep force\" without defining the normalisation; F/(μN) is our reading, and the linear value they are measured against is what its text calls \"the creep force predicted by Kalker's theory\".) Our finite-element model (a later issue) must land on the exact theory instead."
+        "At ξ = {xi} the linear theory gives F/(μN) = {linear:.4}, {:.0} % above the exact theory's {exact_value:.4}: at this creepage the contact is already in partial slip, which the linear theory ignores; the saturating models lie within a few per cent of the exact value. The thesis' finite-element model reached 0.0371 and 0.2500 for stiffness in stick 1e7 and 1e8 and did not converge above: the penalty compliance in stick made it too soft. (The thesis calls these \"normalized creep force\" without defining the normalisation; F/(μN) is our reading, and the linear value they are measured against is what its text calls \"the creep force predicted by Kalker's theory\".) A finite-element model, which wheelrail does not have yet, must land on the exact theory instead.",
+        100.0 * (linear / exact_value - 1.0)
     ));
     Ok(rows)
 }
@@ -442,7 +479,7 @@ fn figure7_section(
 fn later_section(report: &mut Report) {
     report.heading("Not yet reproduced");
     report.list(&[
-        "Example #3 (rolling contact, Figures 23–24, Table 1): needs the finite element model (a later issue); Kalker's exact theory now gives its reference values (Figure 7 analogue with the exact theory, above). The thesis' own finite-element results of Examples #1 and #2 (Figures 19, 21) and CONWHEEL's Example #2 solution are not available as numbers, so those figures show our exact theory against Hertz only.".into(),
-        "Section 5.4, Figures 27–32 (steady curving): the thesis' profile pair (CNA 33-inch wheel on AREA 132-lb rail) is not available, so the curves above (a substitute North American pair) compare in their trends, not their numbers; case 1 runs on R = 2500 ft because our pair flanges on the thesis' 1145 ft.".into(),
+        "Example #3 (rolling contact, Figures 23–24, Table 1): needs a finite-element model, which wheelrail does not have yet; Kalker's exact theory gives its reference values (section \"The creep-force models against Kalker's exact theory\" above). The thesis' own finite-element results of Examples #1 and #2 (Figures 19, 21) and CONWHEEL's Example #2 solution are not available as numbers, so those figures show our exact theory against Hertz only.".into(),
+        "Steady curving, thesis §5.4, Figures 27–32: the thesis' profile pair (CNA 33-inch wheel on AREA 132-lb rail) is not available, so the curves above (a substitute North American pair) compare in their trends, not their numbers; case 1 runs on R = 2500 ft because our pair flanges on the thesis' 1145 ft.".into(),
     ]);
 }

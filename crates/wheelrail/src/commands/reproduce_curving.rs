@@ -12,7 +12,7 @@ use crate::case::CaseFile;
 use crate::commands::curve::{self, CurveCase, PointOut, Prepared, SweepVariable};
 use crate::output::Outputs;
 use crate::plot::stacked_svg;
-use crate::report::{Comparison, Report};
+use crate::report::{Comparison, Report, Unit};
 use crate::thesis;
 use anyhow::{Context, Result};
 use serde::Serialize;
@@ -330,6 +330,20 @@ struct Summary<'a> {
     case1_at_thesis_radius: &'a [PointOut],
 }
 
+/// The section's numbers for `reproduce --json` (SI): the inputs set
+/// beside the thesis', the five conclusions and every point of the runs.
+#[derive(Serialize)]
+pub struct CurvingOut {
+    pub comparisons: Vec<Comparison>,
+    pub conclusions: Vec<ConclusionCheck>,
+    /// case 1: constant radius, speed varied
+    pub case1: Vec<PointOut>,
+    /// case 2: constant speed, radius varied
+    pub case2: Vec<PointOut>,
+    /// case 1's geometry and model on the thesis' radius
+    pub case1_at_thesis_radius: Vec<PointOut>,
+}
+
 fn outer_x_f(run: &CurvingRun) -> Option<f64> {
     match run.case.outer_side() {
         Side::Left => run.prepared.x_f.0,
@@ -337,8 +351,9 @@ fn outer_x_f(run: &CurvingRun) -> Option<f64> {
     }
 }
 
-/// Adds the §5.4 section to the report: figures, tables, the conclusions.
-pub fn section(report: &mut Report, files: &mut Outputs) -> Result<()> {
+/// Adds the §5.4 section to the report: figures, tables, the conclusions;
+/// returns its numbers.
+pub fn section(report: &mut Report, files: &mut Outputs) -> Result<CurvingOut> {
     let c1 = run_case(SPEED_CASE, "thesis_curving_speed.toml")?;
     let c2 = run_case(RADIUS_CASE, "thesis_curving_radius.toml")?;
     // the first case on the thesis' own radius, same geometry and model
@@ -354,60 +369,56 @@ pub fn section(report: &mut Report, files: &mut Outputs) -> Result<()> {
     let outer = c1.case.outer_side();
     let w = c1.case.curving.axle_load;
 
-    report.heading("Section 5.4, Figures 27–32: steady curving of a free wheelset");
+    report.heading("Steady curving of a free wheelset (thesis §5.4, Figures 27–32)");
     let cv = &c1.case.curving;
     report.para(&format!(
-        "The thesis' CURV example: a free wheelset (no suspension) on a curve, the heuristic creep model (Kalker's linear theory saturated by the modified Vermeulen–Johnson law), single- and two-point contact, Newton's method. Its CNA 33-inch wheel on AREA 132-lb rail is not available; we use the North American pair we have, the measured wheel Car7216_0001r.whl on the measured worn heavy-haul high rail site_b_hr.prr canted 1:40, with 33-inch wheels, flange-back distance 53 in and gauge 56.5 in. Assumed where the thesis is silent: axle load W = 2 × 3500 lbf = {:.1} N (the wheel load of its contact examples), μ = {} (its finite-element value), steel E = 30e6 psi, ν = 0.30, and φ_SE = {} rad as printed (13°, about twice the largest North American cant). Right-hand curve: the left wheel is the outer, flanging one; x is positive toward it. The case files are examples/thesis_curving_speed.toml and examples/thesis_curving_radius.toml; docs/curving.md, \"Thesis example\", lists every assumption.",
+        "The thesis' CURV example: a free wheelset (no suspension) on a curve, the heuristic creep model (Kalker's linear theory saturated by the modified Vermeulen–Johnson law), single- and two-point contact, Newton's method. Its CNA 33-inch wheel on AREA 132-lb rail is not available; we use the North American pair we have, the measured wheel Car7216_0001r.whl on the measured worn heavy-haul high rail site_b_hr.prr canted 1:40, with wheels of 838.2 mm (33 in) diameter, flange-back distance 1346.2 mm (53 in) and gauge 1435.1 mm (56.5 in). Assumed where the thesis is silent: axle load W = {:.1} N (2 × 3500 lbf, the wheel load of its contact examples), μ = {} (its finite-element value), steel E = 206.84 GPa (30e6 psi), ν = 0.30, and φ_SE = {} rad as printed (13°, about twice the largest North American cant). Right-hand curve: the left wheel is the outer, flanging one; x is positive toward it. The case files are examples/thesis_curving_speed.toml and examples/thesis_curving_radius.toml; docs/curving.md, \"Thesis example\", lists every assumption.",
         w, cv.friction, thesis::CURVE_SUPERELEVATION_RAD
     ));
     let xf_ours = outer_x_f(&c1).unwrap_or(f64::NAN);
-    report.comparisons(&[
-        Comparison {
-            quantity: "semi-gauge a [ft] (ours: half the lateral distance of the centred contact points)".into(),
-            ours: c1.prepared.geometry.semi_gauge() / FOOT,
-            thesis: Some(thesis::CURVE_SEMI_GAUGE_FT),
-            reference: None,
-            reference_source: None,
-        },
-        Comparison {
-            quantity: "flange-contact shift x_f [ft] (from the contact geometry)".into(),
-            ours: xf_ours / FOOT,
-            thesis: Some(thesis::XF_FT),
-            reference: None,
-            reference_source: None,
-        },
-        Comparison {
-            quantity: "superelevation φ_SE [rad]".into(),
-            ours: cv.superelevation,
-            thesis: Some(thesis::CURVE_SUPERELEVATION_RAD),
-            reference: None,
-            reference_source: None,
-        },
-        Comparison {
-            quantity: "case 1 curve radius R [ft]".into(),
-            ours: cv.radius.unwrap_or(f64::NAN) / FOOT,
-            thesis: Some(thesis::CURVE_RADIUS_FT),
-            reference: None,
-            reference_source: None,
-        },
-        Comparison {
-            quantity: "case 2 speed V [ft/s]".into(),
-            ours: c2.case.curving.speed.unwrap_or(f64::NAN) / FOOT,
-            thesis: Some(thesis::CURVE_SPEED_FT_S),
-            reference: None,
-            reference_source: None,
-        },
-    ]);
+    let inputs = vec![
+        Comparison::new(
+            "semi-gauge a (ours: half the lateral distance of the centred contact points; another profile pair)",
+            Unit::MM_FT,
+            c1.prepared.geometry.semi_gauge(),
+        )
+        .thesis(thesis::CURVE_SEMI_GAUGE_FT * FOOT),
+        Comparison::new(
+            "flange-contact shift x_f (from the contact geometry; another profile pair)",
+            Unit::MM_FT,
+            xf_ours,
+        )
+        .thesis(thesis::XF_FT * FOOT),
+        Comparison::new("superelevation φ_SE", Unit::RAD, cv.superelevation).thesis(thesis::CURVE_SUPERELEVATION_RAD),
+        Comparison::new(
+            "case 1 curve radius R (below: why)",
+            Unit::M_FT,
+            cv.radius.unwrap_or(f64::NAN),
+        )
+        .thesis(thesis::CURVE_RADIUS_FT * FOOT)
+        .changed_input(),
+        Comparison::new(
+            "case 2 speed V",
+            Unit::M_S_FT_S,
+            c2.case.curving.speed.unwrap_or(f64::NAN),
+        )
+        .thesis(thesis::CURVE_SPEED_FT_S * FOOT),
+    ];
+    report.comparisons(&inputs);
     let flanged_1145 = p1145
         .iter()
         .filter(|p| p.converged && p.contacts.iter().any(|c| c.kind == ContactKind::Flange))
         .count();
     let conv_1145 = p1145.iter().filter(|p| p.converged).count();
     report.para(&format!(
-        "Case 1 runs on R = {:.0} ft instead of the thesis' {:.0} ft. On {:.0} ft, at V = 60 … 115 ft/s, our wheelset is in flange contact at {flanged_1145} of {conv_1145} converged points ({} tried): a free wheelset runs near its pure-rolling line, r_L − r_R = 2 a r0/R, which on that radius needs {:.2} mm, more than the {:.2} mm our tread gives before the flange touches. The thesis' pair must have had a rolling-radius difference of at least {:.2} mm at its x_f. On the larger radius the wheelset stays in single-point contact, the regime of Figures 27–29.",
+        "Case 1 runs on R = {:.0} m ({:.0} ft) instead of the thesis' {:.0} m ({:.0} ft), an input changed on purpose. On {:.0} m, at V = {:.1} … {:.1} m/s (60 … 115 ft/s), our wheelset is in flange contact at {flanged_1145} of {conv_1145} converged points ({} tried): a free wheelset runs near its pure-rolling line, r_L − r_R = 2 a r0/R, which on that radius needs {:.2} mm, more than the {:.2} mm our tread gives before the flange touches. The thesis' pair must have had a rolling-radius difference of at least {:.2} mm at its x_f. On the larger radius the wheelset stays in single-point contact, the regime of the thesis' Figures 27–29.",
+        cv.radius.unwrap_or(f64::NAN),
         cv.radius.unwrap_or(f64::NAN) / FOOT,
+        thesis::CURVE_RADIUS_FT * FOOT,
         thesis::CURVE_RADIUS_FT,
-        thesis::CURVE_RADIUS_FT,
+        thesis::CURVE_RADIUS_FT * FOOT,
+        60.0 * FOOT,
+        115.0 * FOOT,
         p1145.len(),
         2.0 * c1.prepared.geometry.semi_gauge() * c1.prepared.geometry.nominal_radius() / (thesis::CURVE_RADIUS_FT * FOOT) * 1e3,
         tread_delta_r_at_flange(&c1) * 1e3,
@@ -419,17 +430,17 @@ pub fn section(report: &mut Report, files: &mut Outputs) -> Result<()> {
         (
             &c1,
             [
-                ("fig27_curving_shift_yaw.svg", "Figure 27 analogue: lateral shift and yaw (case 1, constant R)", "Figure 27 analogue, case 1 (constant radius, speed varied, single-point contact): lateral shift x and yaw θ against the cant deficiency φ_D. The yaw makes the lateral creepage whose force balances the unbalance m g φ_D."),
-                ("fig28_curving_spin.svg", "Figure 28 analogue: change of the spin rate (case 1)", "Figure 28 analogue, case 1: the steady change of the spin rate β̇ against φ_D."),
-                ("fig29_curving_normal.svg", "Figure 29 analogue: normal loads (case 1)", "Figure 29 analogue, case 1: normal loads of the two wheels against φ_D."),
+                ("fig27_curving_shift_yaw.svg", "Lateral shift and yaw (case 1, constant R; thesis Figure 27)", "Analogue of the thesis' Figure 27, case 1 (constant radius, speed varied, single-point contact): lateral shift x and yaw θ against the cant deficiency φ_D. The yaw makes the lateral creepage whose force balances the unbalance m g φ_D."),
+                ("fig28_curving_spin.svg", "Change of the spin rate (case 1; thesis Figure 28)", "Analogue of the thesis' Figure 28, case 1: the steady change of the spin rate β̇ against φ_D."),
+                ("fig29_curving_normal.svg", "Normal loads (case 1; thesis Figure 29)", "Analogue of the thesis' Figure 29, case 1: normal loads of the two wheels against φ_D."),
             ],
         ),
         (
             &c2,
             [
-                ("fig30_curving_shift_yaw.svg", "Figure 30 analogue: lateral shift and yaw (case 2, constant V)", "Figure 30 analogue, case 2 (constant speed, radius decreasing): lateral shift x (with the flange-contact shift x_f as a level line) and yaw θ against φ_D. The wheelset moves outward as the radius decreases until it flanges at x = x_f; from then on the yaw, the spin change and the two-point forces take up the curving moment."),
-                ("fig31_curving_spin.svg", "Figure 31 analogue: change of the spin rate (case 2)", "Figure 31 analogue, case 2: β̇ against φ_D through the single-point and flange regimes."),
-                ("fig32_curving_normal.svg", "Figure 32 analogue: normal loads and flange force (case 2)", "Figure 32 analogue, case 2: normal forces on the treads and, from flanging on, on the left flange (zero before)."),
+                ("fig30_curving_shift_yaw.svg", "Lateral shift and yaw (case 2, constant V; thesis Figure 30)", "Analogue of the thesis' Figure 30, case 2 (constant speed, radius decreasing): lateral shift x (with the flange-contact shift x_f as a dashed level line) and yaw θ against φ_D. The wheelset moves outward as the radius decreases until it flanges at x = x_f; from then on the yaw, the spin change and the two-point forces take up the curving moment."),
+                ("fig31_curving_spin.svg", "Change of the spin rate (case 2; thesis Figure 31)", "Analogue of the thesis' Figure 31, case 2: β̇ against φ_D through the single-point and flange regimes."),
+                ("fig32_curving_normal.svg", "Normal loads and flange force (case 2; thesis Figure 32)", "Analogue of the thesis' Figure 32, case 2: normal forces on the treads and, from flanging on, on the left flange (zero before)."),
             ],
         ),
     ];
@@ -448,7 +459,7 @@ pub fn section(report: &mut Report, files: &mut Outputs) -> Result<()> {
         "curving_case2_lv.svg",
         stacked_svg("Case 2: L/V per wheel and Nadal's limit", &panels[3], 900, 420)?,
     );
-    report.figure("curving_case2_lv.svg", "Beyond the thesis: L/V of each wheel and Nadal's limit (tan γ − μ)/(1 + μ tan γ) at the track-frame angle γ = δ + σφ of the flanging wheel's flange contact (none without flange contact), case 2.");
+    report.figure("curving_case2_lv.svg", "Beyond the thesis, case 2: L/V of each wheel and Nadal's limit (tan γ − μ)/(1 + μ tan γ) at the track-frame angle γ = δ + σφ of the flanging wheel's flange contact (none without flange contact).");
     files.add("curving_case1.csv", curve::points_csv(&c1.points)?);
     files.add("curving_case2.csv", curve::points_csv(&c2.points)?);
 
@@ -457,7 +468,7 @@ pub fn section(report: &mut Report, files: &mut Outputs) -> Result<()> {
     for (name, run) in [
         ("case 1", &c1.points),
         ("case 2", &c2.points),
-        ("case 1 on R = 1145 ft", &p1145),
+        ("case 1 on the thesis' R = 349 m (1145 ft)", &p1145),
     ] {
         let count = |r: &str| {
             run.iter()
@@ -514,7 +525,13 @@ pub fn section(report: &mut Report, files: &mut Outputs) -> Result<()> {
         case1_at_thesis_radius: &p1145,
     };
     files.add("curving_summary.json", serde_json::to_string_pretty(&summary)?);
-    Ok(())
+    Ok(CurvingOut {
+        comparisons: inputs,
+        conclusions: checks,
+        case1: c1.points,
+        case2: c2.points,
+        case1_at_thesis_radius: p1145,
+    })
 }
 
 /// The text about the flanging wheel's tread load in case 2 (the thesis: it

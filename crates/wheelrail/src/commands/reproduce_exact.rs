@@ -19,7 +19,7 @@ use crate::commands::contact::{self, ContactCase, NormalPatch, PatchTotals, Prob
 use crate::commands::creep;
 use crate::output::Outputs;
 use crate::plot::{panel_svg, Panel, Series};
-use crate::report::{Comparison, Report};
+use crate::report::{Comparison, Report, Unit};
 use crate::thesis;
 use anyhow::{bail, Context, Result};
 use serde::Serialize;
@@ -75,6 +75,15 @@ pub struct ExactResults {
     convergence: Vec<(usize, f64, f64)>,
     /// the exact traction at the FASTSIM map's creepage ([`MAP_GRID`])
     map: Option<(contact::PatchResult, Creepage)>,
+}
+
+impl ExactResults {
+    /// The exact theory's F/(μN) at the thesis' ξ = 0.001 on the finest
+    /// grid of the convergence study: (grid, value), the reference of the
+    /// Figure 7 table.
+    pub fn table1_reference(&self) -> (usize, f64) {
+        self.convergence.last().map(|c| (c.0, c.1)).unwrap_or((0, f64::NAN))
+    }
 }
 
 fn one(mut results: Vec<contact::PatchResult>) -> Result<contact::PatchResult> {
@@ -227,59 +236,45 @@ pub fn sections(
     let ksi = 1e3 * PSI;
     let h = &r.ex1_hertz;
     // (a) Figure 19 analogue
-    report.heading("Figure 19 analogue (section 4.4): Example #1 by Kalker's exact theory");
+    report.heading("Example #1 by Kalker's exact theory (thesis §4.4, Figure 19)");
     let p1 = normal_of(&r.ex1)?;
     let t1 = contact::totals(&r.ex1_case, &r.ex1);
     report.para(&format!(
-        "The thesis compares its finite-element pressure with the Hertz ellipse (Figure 19). Here the reference half-space solution comes from Kalker's exact theory instead: a {n}×{n} boundary-element grid of piecewise-constant pressure over the Hertz ellipse's box enlarged by {m:.0} % (elements {dx:.3} × {dy:.3} mm), the undeformed gap A x² + B y² of [hertz], the load 3500 lbf, steel E = 30e6 psi, ν = 0.3; conjugate-gradient normal solver to a complementarity residual of 1e-10 ({it} iterations). The semi-axes of the exact solution are its load-weighted ones, √(5⟨x²⟩) and √(5⟨y²⟩), which equal a and b for a Hertz pressure; the contact area counts the elements in contact.",
+        "The thesis compares its finite-element pressure with the Hertz ellipse (Figure 19). Here the reference half-space solution comes from Kalker's exact theory instead: a {n}×{n} boundary-element grid of piecewise-constant pressure over the Hertz ellipse's box enlarged by {m:.0} % (elements {dx:.3} × {dy:.3} mm), the undeformed gap A x² + B y² of Example #1's curvatures, the load 15.569 kN (3500 lbf), steel E = 206.84 GPa (30e6 psi), ν = 0.3; conjugate-gradient normal solver to a complementarity residual of 1e-10 ({it} iterations). The semi-axes of the exact solution are its load-weighted ones, √(5⟨x²⟩) and √(5⟨y²⟩), which equal a and b for a Hertz pressure; the contact area counts the elements in contact.",
         n = FIG19_GRID,
         m = 100.0 * match r.ex1_case.extent { contact::Extent::Auto { margin } => margin, _ => 0.0 },
         dx = p1.grid.dx * 1e3,
         dy = p1.grid.dy * 1e3,
         it = p1.normal.iterations,
     ));
-    let src =
-        Some("exact Hertz: mpmath quadrature of the Hertz integrals (data/reference/hertz_mpmath.out)".to_string());
+    let src = "exact Hertz: mpmath quadrature of the Hertz integrals (data/reference/hertz_mpmath.out)";
+    let pi = std::f64::consts::PI;
     let ex1_rows = vec![
-        Comparison {
-            quantity: format!("p_max, exact theory {FIG19_GRID}×{FIG19_GRID} [ksi]"),
-            ours: p1.normal.p_max / ksi,
-            thesis: Some(thesis::EX1_SIGMA_MAX_KSI),
-            reference: Some(thesis::EX1_MPMATH_P0_PA / ksi),
-            reference_source: src.clone(),
-        },
-        Comparison {
-            quantity: "a = √(5⟨x²⟩), exact theory [in]".into(),
-            ours: t1.a_moment / INCH,
-            thesis: Some(thesis::EX1_A_IN),
-            reference: Some(thesis::EX1_MPMATH_A_M / INCH),
-            reference_source: src.clone(),
-        },
-        Comparison {
-            quantity: "b = √(5⟨y²⟩), exact theory [in]".into(),
-            ours: t1.b_moment / INCH,
-            thesis: Some(thesis::EX1_B_IN),
-            reference: Some(thesis::EX1_MPMATH_B_M / INCH),
-            reference_source: src.clone(),
-        },
-        Comparison {
-            quantity: "contact area, elements in contact [in²]".into(),
-            ours: p1.normal.area / (INCH * INCH),
-            thesis: Some(std::f64::consts::PI * thesis::EX1_A_IN * thesis::EX1_B_IN),
-            reference: Some(std::f64::consts::PI * thesis::EX1_MPMATH_A_M * thesis::EX1_MPMATH_B_M / (INCH * INCH)),
-            reference_source: Some("πab of the exact Hertz semi-axes (thesis: of its graph-read a, b)".into()),
-        },
-        Comparison {
-            quantity: "approach, exact theory [in]".into(),
-            ours: p1.normal.approach / INCH,
-            thesis: None,
-            reference: Some(thesis::EX1_MPMATH_APPROACH_M / INCH),
-            reference_source: src,
-        },
+        Comparison::new(
+            format!("p_max, exact theory {FIG19_GRID}×{FIG19_GRID}"),
+            Unit::MPA_KSI,
+            p1.normal.p_max,
+        )
+        .thesis(thesis::EX1_SIGMA_MAX_KSI * ksi)
+        .reference(thesis::EX1_MPMATH_P0_PA, src),
+        Comparison::new("a = √(5⟨x²⟩), exact theory", Unit::MM_IN, t1.a_moment)
+            .thesis(thesis::EX1_A_IN * INCH)
+            .reference(thesis::EX1_MPMATH_A_M, src),
+        Comparison::new("b = √(5⟨y²⟩), exact theory", Unit::MM_IN, t1.b_moment)
+            .thesis(thesis::EX1_B_IN * INCH)
+            .reference(thesis::EX1_MPMATH_B_M, src),
+        Comparison::new("contact area, elements in contact", Unit::MM2_IN2, p1.normal.area)
+            .thesis(pi * thesis::EX1_A_IN * thesis::EX1_B_IN * INCH * INCH)
+            .reference(
+                pi * thesis::EX1_MPMATH_A_M * thesis::EX1_MPMATH_B_M,
+                "πab of the exact Hertz semi-axes (thesis: of its graph-read a, b)",
+            ),
+        Comparison::new("approach, exact theory", Unit::MM_IN, p1.normal.approach)
+            .reference(thesis::EX1_MPMATH_APPROACH_M, src),
     ];
     report.comparisons(&ex1_rows);
     let panel = Panel {
-        title: format!("Figure 19 analogue: Example #1 pressure, exact theory {FIG19_GRID}×{FIG19_GRID} against Hertz"),
+        title: format!("Example #1 pressure, exact theory {FIG19_GRID}×{FIG19_GRID} against Hertz (thesis Figure 19)"),
         x_label: "position along the axis [mm]".into(),
         y_label: "pressure [MPa]".into(),
         series: vec![
@@ -309,15 +304,18 @@ pub fn sections(
     );
 
     // (b) Figure 21 analogue
-    report.heading("Figure 21 analogue (section 4.5): Example #2, non-Hertzian, by Kalker's exact theory");
+    report.heading("Example #2, non-Hertzian, by Kalker's exact theory (thesis §4.5, Figure 21)");
     let p2 = normal_of(&r.ex2)?;
     let t2 = contact::totals(&r.ex2_case, &r.ex2);
     let (pen, err) = complementarity(p2);
     report.para(&format!(
-        "Body 1: R1 = {r1} in in the rolling direction and the lateral radius R'1 = ∞ for z < 0, {r1p} in for z > 0 (the thesis' lateral z is our y, same sign), against the cylinder R'2 = {r2p} in of Example #1; P = 3500 lbf, steel as before (Moas 1987 §4.5). The undeformed gap h = x²/(2R1) + (y²/2)(1/R'1(y) + 1/R'2) has a jump of curvature at y = 0, so the patch is not an ellipse: it is shorter on the curved side (y > 0). The thesis compares its finite elements with CONWHEEL (Paul and Singh 1982, finite differences); wheelrail's reference is Kalker's exact theory on {n}×{n} elements over the box of the contact found on a first, generous grid, enlarged by {m:.0} %. Checks of the solution itself: the load Σ p ΔA equals P, the largest penetration outside the contact area is {pen:.1e} of the approach, the largest gap error inside it {err:.1e}.",
+        "Body 1: R1 = {r1_mm:.1} mm ({r1} in) in the rolling direction and the lateral radius R'1 = ∞ for z < 0, {r1p_mm:.1} mm ({r1p} in) for z > 0 (the thesis' lateral z is our y, same sign), against the cylinder R'2 = {r2p_mm:.1} mm ({r2p} in) of Example #1; P = 15.569 kN (3500 lbf), steel as before (Moas 1987 §4.5). The undeformed gap h = x²/(2R1) + (y²/2)(1/R'1(y) + 1/R'2) has a jump of curvature at y = 0, so the patch is not an ellipse: it is shorter on the curved side (y > 0). The thesis compares its finite elements with CONWHEEL (Paul and Singh 1982, finite differences); wheelrail's reference is Kalker's exact theory on {n}×{n} elements over the box of the contact found on a first, generous grid, enlarged by {m:.0} %. Checks of the solution itself: the load Σ p ΔA equals P, the largest penetration outside the contact area is {pen:.1e} of the approach, the largest gap error inside it {err:.1e}.",
         r1 = thesis::EX2_R1_IN,
         r1p = thesis::EX2_R1P_POSITIVE_Z_IN,
         r2p = thesis::EX2_R2P_IN,
+        r1_mm = thesis::EX2_R1_IN * INCH * 1e3,
+        r1p_mm = thesis::EX2_R1P_POSITIVE_Z_IN * INCH * 1e3,
+        r2p_mm = thesis::EX2_R2P_IN * INCH * 1e3,
         n = FIG21_GRID,
         m = 100.0 * match r.ex2_case.extent { contact::Extent::Auto { margin } => margin, _ => 0.0 },
     ));
@@ -326,7 +324,7 @@ pub fn sections(
         contact::pressure_svg(
             p2,
             None,
-            "Figure 21 analogue: Example #2 pressure, exact theory (red: Example #1's Hertz ellipse)",
+            "Example #2 pressure, exact theory (red: Example #1's Hertz ellipse; thesis Figure 21)",
             Some((h.a, h.b)),
         )?,
     );
@@ -335,7 +333,7 @@ pub fn sections(
         "Example #2 pressure map by the exact theory; grey: the outline of the contact patch; red: the Hertz ellipse of Example #1 (the same bodies with R'1 = ∞ on both sides), for comparison of the patch shape.",
     );
     let panel = Panel {
-        title: "Figure 21 analogue: Example #2 pressure along the axes, exact theory, beside Example #1's Hertz".into(),
+        title: "Example #2 pressure along the axes, exact theory, beside Example #1's Hertz (thesis Figure 21)".into(),
         x_label: "position along the axis [mm]".into(),
         y_label: "pressure [MPa]".into(),
         series: vec![
@@ -353,55 +351,38 @@ pub fn sections(
     let load = 3500.0 * wheelrail_core::units::LBF;
     let (y_lo, y_hi) = contact_y_extent(p2);
     let ex2_rows = vec![
-        Comparison {
-            quantity: "load Σ p ΔA [lbf]".into(),
-            ours: p2.normal.load / wheelrail_core::units::LBF,
-            thesis: Some(3500.0),
-            reference: Some(load / wheelrail_core::units::LBF),
-            reference_source: Some("the load asked for (equilibrium)".into()),
-        },
-        Comparison {
-            quantity: "p_max [ksi] (reference: Example #1 Hertz p0, a different problem)".into(),
-            ours: p2.normal.p_max / ksi,
-            thesis: None,
-            reference: Some(h.p0 / ksi),
-            reference_source: Some("Example #1 exact Hertz, for scale".into()),
-        },
-        Comparison {
-            quantity: "patch extent toward y < 0 (flat side), element edge [in]".into(),
-            ours: -y_lo / INCH,
-            thesis: None,
-            reference: Some(h.b / INCH),
-            reference_source: Some("Example #1 Hertz b, for scale".into()),
-        },
-        Comparison {
-            quantity: "patch extent toward y > 0 (curved side), element edge [in]".into(),
-            ours: y_hi / INCH,
-            thesis: None,
-            reference: Some(h.b / INCH),
-            reference_source: Some("Example #1 Hertz b, for scale".into()),
-        },
-        Comparison {
-            quantity: "a = √(5⟨x²⟩) [in]".into(),
-            ours: t2.a_moment / INCH,
-            thesis: None,
-            reference: Some(h.a / INCH),
-            reference_source: Some("Example #1 Hertz a, for scale".into()),
-        },
-        Comparison {
-            quantity: "contact area [in²]".into(),
-            ours: p2.normal.area / (INCH * INCH),
-            thesis: None,
-            reference: Some(std::f64::consts::PI * h.a * h.b / (INCH * INCH)),
-            reference_source: Some("Example #1 Hertz πab, for scale".into()),
-        },
+        Comparison::new("load Σ p ΔA", Unit::N_LBF, p2.normal.load)
+            .thesis(load)
+            .reference(load, "the load asked for (equilibrium)"),
+        Comparison::new(
+            "p_max (reference: Example #1 Hertz p0, a different problem)",
+            Unit::MPA_KSI,
+            p2.normal.p_max,
+        )
+        .reference(h.p0, "Example #1 exact Hertz, for scale"),
+        Comparison::new(
+            "patch extent toward y < 0 (flat side), element edge",
+            Unit::MM_IN,
+            -y_lo,
+        )
+        .reference(h.b, "Example #1 Hertz b, for scale"),
+        Comparison::new(
+            "patch extent toward y > 0 (curved side), element edge",
+            Unit::MM_IN,
+            y_hi,
+        )
+        .reference(h.b, "Example #1 Hertz b, for scale"),
+        Comparison::new("a = √(5⟨x²⟩)", Unit::MM_IN, t2.a_moment).reference(h.a, "Example #1 Hertz a, for scale"),
+        Comparison::new("contact area", Unit::MM2_IN2, p2.normal.area)
+            .reference(std::f64::consts::PI * h.a * h.b, "Example #1 Hertz πab, for scale"),
     ];
     report.comparisons(&ex2_rows);
 
     // (c) Figure 7 with the exact theory
-    report.heading("Figure 7 analogue with Kalker's exact theory");
+    report.heading("The creep-force models against Kalker's exact theory (thesis Figure 7)");
     let mu_n = f7_case.friction * f7_case.patch.normal_load;
-    let title = "Figure 7 analogue with the exact theory: −Fx/(μN), Example #1 contact, μ = 0.65";
+    let title =
+        "Creep-force saturation with the exact theory: −Fx/(μN), Example #1 contact, μ = 0.65 (thesis Figure 7)";
     let mut panel = creep::saturation_panel(f7, f7_case, title);
     panel.series.push(Series::points(
         &format!("exact ({FIG7_GRID}×{FIG7_GRID})"),
@@ -418,61 +399,51 @@ pub fn sections(
     files.add("figure7_exact.svg", panel_svg(&panel, 900, 600)?);
     report.figure(
         "figure7_exact.svg",
-        &format!("The Figure 7 plot of the section above with Kalker's exact theory added (dots: {FIG7_POINTS} creepages, {FIG7_GRID}×{FIG7_GRID} elements over the ellipse's box + 10 %, the same patch a, b, N, G, ν): the reference every simpler model is measured against."),
+        &format!("The saturation plot of the earlier section with Kalker's exact theory added (dots: {FIG7_POINTS} creepages, {FIG7_GRID}×{FIG7_GRID} elements over the ellipse's box + 10 %, the same patch a, b, N, G, ν): the reference every simpler model is measured against."),
     );
-    let at = |model: &str| -> Option<f64> {
-        f7.iter()
-            .find(|e| e.model == model && (e.xi - thesis::TABLE1_CREEPAGE).abs() < 1e-12)
-            .map(|e| -e.fx / e.mu_n)
-    };
     let finest = r.convergence.last().copied().unwrap_or((0, f64::NAN, f64::NAN));
     let mut f7_rows = Vec::new();
     for &(n, _, v) in &r.convergence {
-        f7_rows.push(Comparison {
-            quantity: format!("Fx / (c²GC11 ξ) at ξ = {SMALL_CREEPAGE:e}: exact theory {n}×{n}"),
-            ours: v,
-            thesis: None,
-            reference: Some(1.0),
-            reference_source: Some(
-                "Kalker's linear theory (Kalker 1990 Table E.3), the exact theory's small-creepage limit".into(),
+        f7_rows.push(
+            Comparison::new(
+                format!("Fx / (c²GC11 ξ) at ξ = {SMALL_CREEPAGE:e}: exact theory {n}×{n}"),
+                Unit::NONE,
+                v,
+            )
+            .reference(
+                1.0,
+                "Kalker's linear theory (Kalker 1990 Table E.3), the exact theory's small-creepage limit",
             ),
-        });
+        );
     }
     for &(n, v, _) in &r.convergence {
-        f7_rows.push(Comparison {
-            quantity: format!("F/(μN) at ξ = {}: exact theory {n}×{n}", thesis::TABLE1_CREEPAGE),
-            ours: v,
-            thesis: None,
-            reference: (n != finest.0).then_some(finest.1),
-            reference_source: (n != finest.0).then(|| format!("exact theory {0}×{0}", finest.0)),
+        let row = Comparison::new(
+            format!("F/(μN) at ξ = {}: exact theory {n}×{n}", thesis::TABLE1_CREEPAGE),
+            Unit::NONE,
+            v,
+        );
+        f7_rows.push(if n != finest.0 {
+            row.reference(finest.1, format!("exact theory {0}×{0}", finest.0))
+        } else {
+            row
         });
-    }
-    for name in ["linear", "heuristic", "fastsim", "polach"] {
-        if let Some(v) = at(name) {
-            f7_rows.push(Comparison {
-                quantity: format!("F/(μN) at ξ = {}: {name}", thesis::TABLE1_CREEPAGE),
-                ours: v,
-                thesis: None,
-                reference: Some(finest.1),
-                reference_source: Some(format!("Kalker's exact theory {0}×{0} (this section)", finest.0)),
-            });
-        }
     }
     if let Some(last) = r.figure7.last() {
-        f7_rows.push(Comparison {
-            quantity: format!("F/(μN) at ξ = {}: exact theory {FIG7_GRID}×{FIG7_GRID}", last.xi),
-            ours: -last.fx / mu_n,
-            thesis: None,
-            reference: Some(1.0),
-            reference_source: Some("Coulomb: |F| ≤ μN, reached in full slip".into()),
-        });
+        f7_rows.push(
+            Comparison::new(
+                format!("F/(μN) at ξ = {}: exact theory {FIG7_GRID}×{FIG7_GRID}", last.xi),
+                Unit::NONE,
+                -last.fx / mu_n,
+            )
+            .reference(1.0, "Coulomb: |F| ≤ μN, reached in full slip"),
+        );
     }
     report.comparisons(&f7_rows);
     let c = &r.convergence;
     if c.len() == 3 {
         let ratio = (c[0].1 - c[1].1) / (c[1].1 - c[2].1);
         report.para(&format!(
-            "At the thesis' ξ = {xi} (normalised creepage {nc:.3}: partial slip) the exact force converges with the grid: F/(μN) = {f0:.4}, {f1:.4}, {f2:.4} on {n0}², {n1}², {n2}² elements; successive differences fall by {ratio:.2} per halving of the element, about first order, so the {n2}² value is within about {err:.1} % of the limit. At the tiny creepage ξ = {small:e} the exact force over Kalker's linear force (the exact theory's own small-creepage limit, Kalker 1990 Table E.3) is {r0:.4}, {r1:.4}, {r2:.4} on the same grids. FASTSIM, the heuristic law and Polach's method are compared with the {n2}² value.",
+            "At the thesis' ξ = {xi} (normalised creepage {nc:.3}: partial slip) the exact force converges with the grid: F/(μN) = {f0:.4}, {f1:.4}, {f2:.4} on {n0}², {n1}², {n2}² elements; successive differences fall by {ratio:.2} per halving of the element, about first order, so the {n2}² value is within about {err:.1} % of the limit. At the tiny creepage ξ = {small:e} the exact force over Kalker's linear force (the exact theory's own small-creepage limit, Kalker 1990 Table E.3) is {r0:.4}, {r1:.4}, {r2:.4} on the same grids. The table of the saturation section compares the linear theory, the heuristic law, FASTSIM and Polach's method with the {n2}² value.",
             xi = thesis::TABLE1_CREEPAGE,
             nc = f7_case.normalised_creepage(Creepage::new(thesis::TABLE1_CREEPAGE, 0.0, 0.0)),
             f0 = c[0].1,

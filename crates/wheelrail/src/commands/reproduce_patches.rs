@@ -18,7 +18,8 @@ use wheelrail_geometry::Side;
 const CASE: &str = include_str!("../../../../examples/mbench_curving_profiles.toml");
 const NAME: &str = "mbench_curving_profiles.toml";
 
-/// The two runs of the comparison.
+/// The two runs of the comparison (`reproduce --json`: `curving_patches`).
+#[derive(serde::Serialize)]
 pub struct PatchRuns {
     /// on Hertz ellipses
     pub hertz: Vec<PointOut>,
