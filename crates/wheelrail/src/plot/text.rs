@@ -109,6 +109,31 @@ pub fn wrap(s: &str, size: f64, max: f64) -> Vec<String> {
     lines
 }
 
+/// The same number of lines as `lines` (the greedy wrap at `max`), as
+/// even in width as they can be: the narrowest wrap width that still needs
+/// no more lines (no lone last word under a long first line).
+fn balanced(s: &str, size: f64, max: f64, lines: Vec<String>) -> Vec<String> {
+    let n = lines.len();
+    if n < 2 {
+        return lines;
+    }
+    let (mut lo, mut hi) = (0.0, max);
+    for _ in 0..30 {
+        let mid = 0.5 * (lo + hi);
+        if wrap(s, size, mid).len() <= n {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let even = wrap(s, size, hi);
+    if even.len() == n && even.iter().all(|l| width(l, size) <= max) {
+        even
+    } else {
+        lines
+    }
+}
+
 /// Text set to fit a width: its lines and font size.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fitted {
@@ -133,7 +158,10 @@ pub fn fit(s: &str, size: f64, max: f64, max_lines: usize, min_size: f64) -> Fit
         let lines = wrap(s, sz, max);
         let fits = lines.iter().all(|l| width(l, sz) <= max);
         if fits && (lines.len() <= max_lines || sz <= min_size) {
-            return Fitted { lines, size: sz };
+            return Fitted {
+                lines: balanced(s, sz, max, lines),
+                size: sz,
+            };
         }
         if sz <= min_size {
             // a word too long even at the smallest size: shrink to it
@@ -175,6 +203,11 @@ mod tests {
             assert!(f.size >= 10.0 && f.size <= 13.0);
         }
         assert_eq!(fit("short", 13.0, 900.0, 1, 10.0).lines, ["short"]);
+        // two lines of about equal width, not a lone word on the second
+        let f = fit("one two three four five six seven eight nine ten", 10.0, 170.0, 2, 10.0);
+        assert_eq!(f.lines.len(), 2);
+        let (w0, w1) = (width(&f.lines[0], 10.0), width(&f.lines[1], 10.0));
+        assert!((w0 - w1).abs() < 0.25 * w0.max(w1), "{f:?}");
         // one word wider than the space: shrunk until it fits
         let f = fit("0123456789012345678901234567890123456789", 13.0, 100.0, 1, 10.0);
         assert!(width(&f.lines[0], f.size) <= 100.0 + 1e-9 && f.size < 10.0);

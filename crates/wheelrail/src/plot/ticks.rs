@@ -41,16 +41,29 @@ fn decimals(step: f64) -> usize {
 }
 
 /// Ticks at multiples of a round step inside [lo, hi], at most about
-/// `max_ticks` intervals; a value within 1e-9 of a step from zero is zero.
+/// `max_ticks` intervals but at least three ticks (a finer step when the
+/// range holds fewer: one tick labels nothing); a value within 1e-9 of a
+/// step from zero is zero.
 pub fn linear(lo: f64, hi: f64, max_ticks: usize) -> Ticks {
-    let step = nice_step(hi - lo, max_ticks);
-    let k0 = (lo / step - 1e-9).ceil() as i64;
-    let k1 = (hi / step + 1e-9).floor() as i64;
-    let values: Vec<f64> = (k0..=k1.max(k0))
-        .map(|k| k as f64 * step)
-        .map(|v| if v.abs() < 1e-9 * step { 0.0 } else { v })
-        .filter(|v| *v >= lo - 1e-9 * step && *v <= hi + 1e-9 * step)
-        .collect();
+    let at = |step: f64| -> Vec<f64> {
+        let k0 = (lo / step - 1e-9).ceil() as i64;
+        let k1 = (hi / step + 1e-9).floor() as i64;
+        (k0..=k1.max(k0))
+            .map(|k| k as f64 * step)
+            .map(|v| if v.abs() < 1e-9 * step { 0.0 } else { v })
+            .filter(|v| *v >= lo - 1e-9 * step && *v <= hi + 1e-9 * step)
+            .collect()
+    };
+    let mut n = max_ticks.max(1);
+    let (mut step, mut values) = (nice_step(hi - lo, n), Vec::new());
+    while n <= 4 * max_ticks.max(2) {
+        step = nice_step(hi - lo, n);
+        values = at(step);
+        if values.len() >= 3 {
+            break;
+        }
+        n += 1;
+    }
     let labels = labels(&values, step);
     Ticks { values, labels, step }
 }
@@ -119,7 +132,7 @@ mod tests {
             let a = (next() * 2.0 - 1.0) * 10.0 * scale;
             let b = a + (0.01 + next() * 20.0) * scale;
             let t = linear(a, b, 2 + (next() * 8.0) as usize);
-            assert!(!t.values.is_empty(), "{a} {b}");
+            assert!(t.values.len() >= 3, "{a} {b}: {:?}", t.values);
             for (v, l) in t.values.iter().zip(&t.labels) {
                 assert!(*v >= a - 1e-9 * t.step && *v <= b + 1e-9 * t.step);
                 let digits_zero = l.trim_start_matches(['-', '−']).chars().all(|c| c == '0' || c == '.');
@@ -155,5 +168,7 @@ mod tests {
         );
         assert_eq!(linear(0.0, 4e-5, 4).labels, ["0", "1e-5", "2e-5", "3e-5", "4e-5"]);
         assert_eq!(linear(0.0, 2e6, 4).labels, ["0", "5e5", "1e6", "1.5e6", "2e6"]);
+        // a range that holds one tick at the coarse step gets a finer one
+        assert_eq!(linear(1.4, 9.6, 3).labels, ["2.5", "5.0", "7.5"]);
     }
 }

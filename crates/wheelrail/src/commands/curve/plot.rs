@@ -5,7 +5,7 @@ use super::case::CurveCase;
 use super::output::{kind_name, points_csv, PointOut};
 use super::Prepared;
 use crate::output::Outputs;
-use crate::plot::{stacked_svg, Panel, Series};
+use crate::plot::{stacked_svg, Panel, Series, Style};
 use anyhow::Result;
 use wheelrail_curving::{ContactKind, SweepVariable};
 use wheelrail_geometry::Side;
@@ -158,7 +158,11 @@ pub fn panels(
         series: vec![
             series(points, "left L/V", xf, &lv_of(Side::Left)),
             series(points, "right L/V", xf, &lv_of(Side::Right)),
-            series(points, &format!("Nadal limit, {outer} wheel"), xf, &nadal_of(outer)),
+            // a limit to compare with: dashed, under the data
+            Series {
+                style: Style::Reference,
+                ..series(points, &format!("Nadal limit, {outer} wheel"), xf, &nadal_of(outer))
+            },
         ],
     }];
     [shift_yaw, spin, normal, lv]
