@@ -73,12 +73,12 @@ enum Command {
     },
     /// Creep forces of one contact patch by the models linear, heuristic, fastsim, polach, exact and table; one point or a sweep.
     ///
-    /// The models ([creep] models in the case file; default the first four):
+    /// The models (`[creep] models` in the case file; default the first four):
     /// linear (Kalker's linear theory), heuristic (the thesis' saturation
     /// law), fastsim (Kalker's FASTSIM), polach (Polach's method), exact
-    /// (Kalker's exact half-space theory by boundary elements, [creep.exact])
+    /// (Kalker's exact half-space theory by boundary elements, `[creep.exact]`)
     /// and table (an interpolated table of a model, by default the shipped
-    /// table of the exact theory, [creep.table]).
+    /// table of the exact theory, `[creep.table]`).
     Creep {
         /// TOML case file (see docs/case-files.md)
         case: PathBuf,

@@ -68,7 +68,7 @@ impl Unit {
     /// the thesis' Δ of eq. 2.6: m³/N, the thesis in in³/lbf
     pub const M3_PER_N_IN3_PER_LBF: Unit = Unit::new("m³/N", 1.0, Some("in³/lbf"), LBF / (INCH * INCH * INCH));
 
-    /// " [mm]", or "" for a pure number.
+    /// " \[mm\]", or "" for a pure number.
     pub fn label(&self) -> String {
         match self.si {
             "" => String::new(),
