@@ -335,7 +335,8 @@ impl Report {
                 ""
             }
         };
-        self.body.push_str("<table><thead><tr>");
+        // a table wider than a narrow window scrolls in its own box, not the page
+        self.body.push_str("<div class=\"table\"><table><thead><tr>");
         for (c, h) in header.iter().enumerate() {
             let _ = write!(self.body, "<th{}>{}</th>", class(c), esc(h));
         }
@@ -343,11 +344,18 @@ impl Report {
         for row in rows {
             self.body.push_str("<tr>");
             for (c, cell) in row.iter().enumerate() {
-                let _ = write!(self.body, "<td{}>{}</td>", class(c), esc(&unsign_zero(cell)));
+                let text = esc(&unsign_zero(cell));
+                // prose may break after '/' and '_' (file paths, regime names), never inside a word
+                let text = if is_num.get(c).copied().unwrap_or(false) {
+                    text
+                } else {
+                    text.replace('/', "/<wbr>").replace('_', "_<wbr>")
+                };
+                let _ = write!(self.body, "<td{}>{}</td>", class(c), text);
             }
             self.body.push_str("</tr>\n");
         }
-        self.body.push_str("</tbody></table>\n");
+        self.body.push_str("</tbody></table></div>\n");
     }
     /// A numbered figure: an image file in the report folder and its
     /// caption; returns its number.
@@ -399,8 +407,9 @@ impl Report {
 /// headers aligned as their columns; for print, figures and table rows are
 /// not split across pages.
 const CSS: &str = "body{font-family:sans-serif;max-width:1000px;margin:2em auto;padding:0 1em;color:#222;line-height:1.4}
+div.table{overflow-x:auto}
 table{border-collapse:collapse;margin:1em 0}
-td,th{border:1px solid #bbb;padding:3px 8px;text-align:left;vertical-align:top;overflow-wrap:anywhere}
+td,th{border:1px solid #bbb;padding:3px 8px;text-align:left;vertical-align:top;overflow-wrap:break-word}
 th{background:#eee}
 td.num,th.num{text-align:right}
 td.num{white-space:nowrap;overflow-wrap:normal}

@@ -480,6 +480,6 @@ fn later_section(report: &mut Report) {
     report.heading("Not yet reproduced");
     report.list(&[
         "Example #3 (rolling contact, Figures 23–24, Table 1): needs a finite-element model, which wheelrail does not have yet; Kalker's exact theory gives its reference values (section \"The creep-force models against Kalker's exact theory\" above). The thesis' own finite-element results of Examples #1 and #2 (Figures 19, 21) and CONWHEEL's Example #2 solution are not available as numbers, so those figures show our exact theory against Hertz only.".into(),
-        "Steady curving, thesis §5.4, Figures 27–32: the thesis' profile pair (CNA 33-inch wheel on AREA 132-lb rail) is not available, so the curves above (a substitute North American pair) compare in their trends, not their numbers; case 1 runs on R = 2500 ft because our pair flanges on the thesis' 1145 ft.".into(),
+        "Steady curving, thesis §5.4, Figures 27–32: the thesis' profile pair (CNA 33-inch wheel on AREA 132-lb rail) is not available, so the curves above (a substitute North American pair) compare in their trends, not their numbers; case 1 runs on R = 762 m (2500 ft), an input changed on purpose, because our pair flanges on the thesis' 349 m (1145 ft).".into(),
     ]);
 }
