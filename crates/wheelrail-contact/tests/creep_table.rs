@@ -105,10 +105,14 @@ fn shipped_table_agrees_with_the_exact_theory_off_the_grid() {
 }
 
 /// The linear limit: at υ = 1e-4 the table gives −C11 υx, −C22 υy, and
-/// the spin coefficients of the 32 × 32 grid; against Kalker's Table E.3
+/// the spin coefficients of the 32 × 32 grid: against a direct exact solve
+/// at the same small creepage within 0.5 %, and against Kalker's Table E.3
 /// (interpolated to ν = 0.28 by `KalkerCoefficients`) within the grid's
-/// discretisation error, +3–4 % at 32 × 32 (`exact::model` docs), and
-/// against a direct exact solve at the same small creepage within 0.5 %.
+/// first-order discretisation error, which is what separates the two:
+/// measured +2.9…+3.5 % at a/b = 0.1 … 2 and +5.7 % (C11), +6.8 % (C22) at
+/// a/b = 10, where the upwind element length along x is a/16 of a long
+/// patch (the exact model's docs give the same trend at 64 × 64: +1.0 …
+/// +2.6 %). The bound asserted is 8 %.
 #[test]
 fn linear_limit_is_kalkers() {
     let table = Table::new(shipped());
@@ -132,8 +136,10 @@ fn linear_limit_is_kalkers() {
             "a/b = {g}: C11 {c11:.4} (Kalker {:.4}), C22 {c22:.4} (Kalker {:.4})",
             kc.c11, kc.c22
         );
-        assert!((c11 / kc.c11 - 1.0).abs() < 0.05, "C11 {c11} vs {}", kc.c11);
-        assert!((c22 / kc.c22 - 1.0).abs() < 0.05, "C22 {c22} vs {}", kc.c22);
+        assert!((c11 / kc.c11 - 1.0).abs() < 0.08, "C11 {c11} vs {}", kc.c11);
+        assert!((c22 / kc.c22 - 1.0).abs() < 0.08, "C22 {c22} vs {}", kc.c22);
+        // the grid's error is an excess (first order, positive), never a deficit
+        assert!(c11 > kc.c11 && c22 > kc.c22);
         for cr in [Creepage::new(k * u, 0.0, 0.0), Creepage::new(0.0, 0.0, k * u / c)] {
             let input = CreepInput::ellipse(p, mu, cr);
             let (a, b) = (table.forces(&input).unwrap(), model.forces(&input).unwrap());
