@@ -51,7 +51,7 @@ impl Lcg {
 }
 
 /// At 150 random points (seeded) over the table's range — a/b
-/// log-uniform in 0.05 … 20, ν ∈ {0.28, 0.30}, creepage of random
+/// log-uniform in 0.02 … 50, ν ∈ {0.28, 0.30}, creepage of random
 /// direction and a magnitude from the linear regime to full slip, μ = 0.25
 /// (the table was built at 0.3) — the table against a direct exact solve
 /// on the same 32 × 32 grid. The worst case is printed.
@@ -64,7 +64,7 @@ fn shipped_table_agrees_with_the_exact_theory_off_the_grid() {
     let mut errs = Vec::new();
     let mu = 0.25;
     for _ in 0..150 {
-        let g = (0.05f64.ln() + (20f64.ln() - 0.05f64.ln()) * rng.unit()).exp();
+        let g = (0.02f64.ln() + (50f64.ln() - 0.02f64.ln()) * rng.unit()).exp();
         let nu = if rng.unit() < 0.5 { 0.28 } else { 0.30 };
         let p = patch(g, nu);
         let c = p.c();
@@ -189,8 +189,8 @@ fn outside_the_table_is_an_error() {
     let table = Table::new(shipped());
     let cr = Creepage::new(1e-3, 0.0, 0.0);
     for (g, nu, what) in [
-        (0.04, 0.28, "axis ratio"),
-        (25.0, 0.30, "axis ratio"),
+        (0.015, 0.28, "axis ratio"),
+        (60.0, 0.30, "axis ratio"),
         (1.0, 0.25, "Poisson"),
     ] {
         match table.forces(&CreepInput::ellipse(patch(g, nu), 0.3, cr)) {

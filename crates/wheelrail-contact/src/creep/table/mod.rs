@@ -94,8 +94,9 @@ pub struct Slice {
     pub h: Vec<[f64; 3]>,
 }
 
-/// The shipped table file (docs/contact.md, "Creep tables"): the exact
-/// theory on Hertz ellipses at ν = 0.28 and 0.30, built by
+/// The shipped table file (docs/contact.md §12): the exact theory on
+/// 32 × 32 elements on Hertz ellipses at ν = 0.28 and 0.30, a/b 0.02 … 50
+/// (the thesis' worn-profile curving example reaches a/b = 24), built by
 /// `wheelrail table build data/tables/exact_hertz.toml`.
 pub const SHIPPED: &[u8] = include_bytes!(concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -167,9 +168,9 @@ impl CreepTable {
             for (b, wb) in st.weights.iter().enumerate() {
                 let wab = wa * wb;
                 let row = ((ss.first + a) * nt + st.first + b) * np + sp.first;
-                for (c, wc) in sp.weights.iter().enumerate() {
+                // one bounds check per row of four
+                for (wc, v) in sp.weights.iter().zip(&slice.h[row..row + 4]) {
                     let w = wab * wc;
-                    let v = &slice.h[row + c];
                     h[0] += w * v[0];
                     h[1] += w * v[1];
                     h[2] += w * v[2];
