@@ -88,7 +88,10 @@ pub fn compute(f7: &creep::CreepCase) -> Result<TableResults> {
         .map(|k| from + (to - from) * k as f64 / (POINTS - 1) as f64)
         .collect();
     let figure7 = sweep(f7, xs, |xi| Creepage::new(xi, 0.0, 0.0))?;
-    let phis: Vec<f64> = (0..POINTS).map(|k| SPIN_MAX * k as f64 / (POINTS - 1) as f64).collect();
+    // denser where Fy from spin peaks (φ ≈ 2 1/m here)
+    let phis: Vec<f64> = (0..POINTS)
+        .map(|k| SPIN_MAX * (k as f64 / (POINTS - 1) as f64).powi(2))
+        .collect();
     let spin = sweep(f7, phis, |phi| Creepage::new(0.0, 0.0, phi))?;
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../../examples")
@@ -124,19 +127,25 @@ pub fn compute(f7: &creep::CreepCase) -> Result<TableResults> {
     Ok(TableResults { figure7, spin, curving })
 }
 
-fn err_series(s: &Sweep, k: usize, scale_x: f64) -> Vec<Series> {
+/// Each model's error against the exact theory (the first model, drawn as
+/// its zero line so every model keeps its colour of the value panels).
+fn err_series(s: &Sweep, k: usize, sign: f64, scale_x: f64) -> Vec<Series> {
     let exact = &s.models[0].1;
-    s.models[1..]
+    s.models
         .iter()
-        .filter(|(_, v)| v.iter().all(|f| f[k].is_finite()))
-        .map(|(name, v)| {
-            Series::line(
-                name,
+        .enumerate()
+        .filter(|(_, (_, v))| v.iter().all(|f| f[k].is_finite()))
+        .map(|(i, (name, v))| {
+            let pts: Vec<(f64, f64)> =
                 s.x.iter()
                     .zip(v.iter().zip(exact))
-                    .map(|(&x, (a, b))| (x * scale_x, 100.0 * (a[k] - b[k])))
-                    .collect(),
-            )
+                    .map(|(&x, (a, b))| (x * scale_x, 100.0 * sign * (a[k] - b[k])))
+                    .collect();
+            if i == 0 {
+                Series::points(&format!("{name} (the reference)"), pts)
+            } else {
+                Series::line(name, pts)
+            }
         })
         .collect()
 }
@@ -204,8 +213,8 @@ pub fn section(r: &TableResults, report: &mut Report, files: &mut Outputs) -> Re
                 Panel {
                     title: "error against the exact theory on 32 × 32 elements".into(),
                     x_label: "ξ [‰]".into(),
-                    y_label: "ΔFx [% of μN]".into(),
-                    series: err_series(f7, 0, 1e3),
+                    y_label: "Δ(−Fx) [% of μN]".into(),
+                    series: err_series(f7, 0, -1.0, 1e3),
                 },
             ],
             900,
@@ -228,8 +237,8 @@ pub fn section(r: &TableResults, report: &mut Report, files: &mut Outputs) -> Re
                 Panel {
                     title: "error in Fy against the exact theory".into(),
                     x_label: "φ [1/m]".into(),
-                    y_label: "ΔFy [% of μN]".into(),
-                    series: err_series(sp, 1, 1.0),
+                    y_label: "Δ(−Fy) [% of μN]".into(),
+                    series: err_series(sp, 1, -1.0, 1.0),
                 },
                 Panel {
                     title: "spin moment (Polach gives none)".into(),
@@ -240,8 +249,8 @@ pub fn section(r: &TableResults, report: &mut Report, files: &mut Outputs) -> Re
                 Panel {
                     title: "error in Mz against the exact theory".into(),
                     x_label: "φ [1/m]".into(),
-                    y_label: "ΔMz [% of full slip]".into(),
-                    series: err_series(sp, 2, 1.0),
+                    y_label: "Δ(−Mz) [% of full slip]".into(),
+                    series: err_series(sp, 2, -1.0, 1.0),
                 },
             ],
             900,
