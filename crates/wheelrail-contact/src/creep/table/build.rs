@@ -556,14 +556,19 @@ impl Builder<'_> {
         })
     }
 
-    /// The scaling L at ln(a/b) = q (a node's, or the geometric mean of the
-    /// neighbours' at a midpoint): only to place a measuring point.
+    /// The scaling L at ln(a/b) = q as the table interpolates it (cubic
+    /// through the nodes'): only to place a measuring point.
     fn scale_at(&self, nu: f64, q: f64) -> [f64; 3] {
-        let qs = &self.axes[0];
-        let i = qs.partition_point(|&x| x <= q).clamp(1, qs.len() - 1) - 1;
-        let l0 = self.linear[&(nu.to_bits(), qs[i].to_bits())].1;
-        let l1 = self.linear[&(nu.to_bits(), qs[i + 1].to_bits())].1;
-        [0, 1, 2].map(|k| (l0[k] * l1[k]).sqrt())
+        let axis = Axis::new(self.axes[0].clone()).expect("the builder's axes are increasing");
+        let st = axis.stencil(q);
+        let mut l = [0.0; 3];
+        for (j, w) in st.weights.iter().enumerate() {
+            let lj = self.linear[&(nu.to_bits(), self.axes[0][st.first + j].to_bits())].1;
+            for k in 0..3 {
+                l[k] += w * lj[k];
+            }
+        }
+        l
     }
 
     /// Compares the table with the source at `points` (ν, ln a/b, s, θ, ψ):

@@ -13,6 +13,9 @@
 pub struct Axis {
     /// node coordinates, strictly increasing
     pub nodes: Vec<f64>,
+    /// per stencil start k: 1 / Π_{m≠j} (x_j − x_m) over the four nodes
+    /// k … k + 3 (the Lagrange denominators, computed once)
+    inv_den: Vec<[f64; 4]>,
 }
 
 /// The four node indices and Lagrange weights of one coordinate.
@@ -29,7 +32,19 @@ impl Axis {
     /// strictly increasing.
     pub fn new(nodes: Vec<f64>) -> Option<Axis> {
         let ok = nodes.len() >= 4 && nodes.iter().all(|x| x.is_finite()) && nodes.windows(2).all(|w| w[0] < w[1]);
-        ok.then_some(Axis { nodes })
+        if !ok {
+            return None;
+        }
+        let inv_den = (0..=nodes.len() - 4)
+            .map(|k| {
+                let x = &nodes[k..k + 4];
+                std::array::from_fn(|j| {
+                    let den: f64 = (0..4).filter(|&m| m != j).map(|m| x[j] - x[m]).product();
+                    1.0 / den
+                })
+            })
+            .collect();
+        Some(Axis { nodes, inv_den })
     }
 
     /// Number of nodes.
@@ -69,18 +84,14 @@ impl Axis {
         let i = self.interval(q);
         let first = i.saturating_sub(1).min(n - 4);
         let x = &self.nodes[first..first + 4];
-        let mut weights = [0.0; 4];
-        for (j, w) in weights.iter_mut().enumerate() {
-            let mut num = 1.0;
-            let mut den = 1.0;
-            for (k, &xk) in x.iter().enumerate() {
-                if k != j {
-                    num *= q - xk;
-                    den *= x[j] - xk;
-                }
-            }
-            *w = num / den;
-        }
+        let d = [q - x[0], q - x[1], q - x[2], q - x[3]];
+        let inv = &self.inv_den[first];
+        let weights = [
+            d[1] * d[2] * d[3] * inv[0],
+            d[0] * d[2] * d[3] * inv[1],
+            d[0] * d[1] * d[3] * inv[2],
+            d[0] * d[1] * d[2] * inv[3],
+        ];
         Stencil { first, weights }
     }
 }

@@ -26,9 +26,13 @@
 //!   the error there exceeds the tolerance. The in-plane force is finally
 //!   limited to |F| ≤ μN (a cubic can overshoot the plateau by a few 1e-4).
 //! * **Interpolation**: piecewise cubic in each of ln(a/b), s, θ, ψ
-//!   ([`interp`]); in ln(a/b) the four neighbouring nodes are each
-//!   evaluated at the *same* υ with their own scaling L and then combined,
-//!   so interpolating across a/b compares like with like. ν is not
+//!   ([`interp`]), a tensor product of 4⁴ nodes. The coordinates (s, θ, ψ)
+//!   of a creepage are taken with the scaling L interpolated (cubic in
+//!   ln a/b) through the nodes' own scalings: at a node it is that node's,
+//!   so each node's values are read at the coordinates they were computed
+//!   at, and between nodes the interpolated function, h(ln a/b, s, θ, ψ)
+//!   with L(ln a/b), is as smooth as L. (Transforming the creepage once
+//!   instead of once per neighbouring a/b node halved the cost.) ν is not
 //!   interpolated: it must be within [`POISSON_MATCH`] of a tabulated value.
 //! * **Range**: a/b outside the table's range, a ν not tabulated, or a
 //!   non-Hertzian patch are errors ([`CreepError::TableRange`],
@@ -155,18 +159,13 @@ impl CreepTable {
         &self.slices[i_nu * self.ratio.len() + i_ratio]
     }
 
-    /// h interpolated in (s, θ, ψ) on one slice.
-    fn slice_value(&self, slice: &Slice, p: &Polar) -> [f64; 3] {
-        let (ss, st, sp) = (
-            self.s.stencil(p.s),
-            self.theta.stencil(p.theta),
-            self.psi.stencil(p.psi),
-        );
+    /// Adds `weight` × h interpolated in (s, θ, ψ) on one slice to `h`.
+    fn add_slice(&self, slice: &Slice, weight: f64, st: [&interp::Stencil; 3], h: &mut [f64; 3]) {
+        let [ss, st, sp] = st;
         let (nt, np) = (self.theta.len(), self.psi.len());
-        let mut h = [0.0; 3];
         for (a, wa) in ss.weights.iter().enumerate() {
             for (b, wb) in st.weights.iter().enumerate() {
-                let wab = wa * wb;
+                let wab = weight * wa * wb;
                 let row = ((ss.first + a) * nt + st.first + b) * np + sp.first;
                 // one bounds check per row of four
                 for (wc, v) in sp.weights.iter().zip(&slice.h[row..row + 4]) {
@@ -177,7 +176,6 @@ impl CreepTable {
                 }
             }
         }
-        h
     }
 
     /// The normalised forces (fx, fy, mz) at ν, ln(a/b) = `ln_ratio` and the
@@ -196,15 +194,28 @@ impl CreepTable {
             });
         }
         let sq = self.ratio.stencil(ln_ratio);
-        let mut f = [0.0; 3];
+        // the scaling at ln(a/b): the cubic through the nodes' scalings, so
+        // that at a node it is the node's own and the nodes' values are
+        // read at the coordinates they were computed at (module docs)
+        let mut l = [0.0; 3];
+        for (j, wj) in sq.weights.iter().enumerate() {
+            let sc = self.slice(i_nu, sq.first + j).scale;
+            for k in 0..3 {
+                l[k] += wj * sc[k];
+            }
+        }
+        let p = Polar::of(u, l);
+        let stencils = [
+            self.s.stencil(p.s),
+            self.theta.stencil(p.theta),
+            self.psi.stencil(p.psi),
+        ];
+        let mut h = [0.0; 3];
         for (j, wj) in sq.weights.iter().enumerate() {
             let slice = self.slice(i_nu, sq.first + j);
-            let p = Polar::of(u, slice.scale);
-            let h = self.slice_value(slice, &p);
-            f[0] += wj * p.s * h[0];
-            f[1] += wj * p.s * h[1] * p.mirror;
-            f[2] += wj * p.s * h[2] * p.mirror;
+            self.add_slice(slice, *wj, [&stencils[0], &stencils[1], &stencils[2]], &mut h);
         }
+        let f = [p.s * h[0], p.s * h[1] * p.mirror, p.s * h[2] * p.mirror];
         Ok(f)
     }
 
