@@ -13,6 +13,7 @@ use crate::report::Report;
 use anyhow::{Context, Result};
 use std::path::PathBuf;
 use std::time::Instant;
+use wheelrail_contact::creep::table::build::{validate, ModelSource, Quiet, Validation};
 use wheelrail_contact::creep::table::{param::spin_scale, shipped};
 use wheelrail_contact::creep::{CreepInput, CreepModel, Creepage, ExactSpec, Fastsim, ModelSpec, Polach, Table};
 use wheelrail_contact::exact::model::{Exact, ExactGrid};
@@ -24,6 +25,8 @@ const POINTS: usize = 41;
 const SPIN_MAX: f64 = 40.0;
 /// The grid of the exact theory: the table's own.
 const GRID: usize = 32;
+/// Random off-grid points of the report's own check of the table.
+const VALIDATION_POINTS: usize = 150;
 
 const CURVE_CASE: &str = include_str!("../../../../examples/mbench_curving_profiles.toml");
 const CURVE_NAME: &str = "mbench_curving_profiles.toml";
@@ -43,6 +46,8 @@ pub struct CurveRun {
 
 /// Everything the section draws.
 pub struct TableResults {
+    /// the table against the exact theory at random off-grid points
+    pub validation: Validation,
     pub figure7: Sweep,
     pub spin: Sweep,
     pub curving: Vec<CurveRun>,
@@ -88,6 +93,14 @@ pub fn compute(f7: &creep::CreepCase) -> Result<TableResults> {
         .map(|k| from + (to - from) * k as f64 / (POINTS - 1) as f64)
         .collect();
     let figure7 = sweep(f7, xs, |xi| Creepage::new(xi, 0.0, 0.0))?;
+    let exact_source = ModelSource {
+        spec: ModelSpec::Exact(ExactSpec {
+            grid: ExactGrid { nx: GRID, ny: GRID },
+            ..ExactSpec::default()
+        }),
+    };
+    let validation = validate(&shipped(), &exact_source, VALIDATION_POINTS, 11, &Quiet)
+        .map_err(|e| anyhow::anyhow!("the shipped table against the exact theory: {e}"))?;
     // denser where Fy from spin peaks (φ ≈ 2 1/m here)
     let phis: Vec<f64> = (0..POINTS)
         .map(|k| SPIN_MAX * (k as f64 / (POINTS - 1) as f64).powi(2))
@@ -124,7 +137,12 @@ pub fn compute(f7: &creep::CreepCase) -> Result<TableResults> {
             points,
         });
     }
-    Ok(TableResults { figure7, spin, curving })
+    Ok(TableResults {
+        validation,
+        figure7,
+        spin,
+        curving,
+    })
 }
 
 /// Each model's error against the exact theory (the first model, drawn as
@@ -182,21 +200,14 @@ fn wheel_sum(p: &PointOut, wheel: Side, q: impl Fn(&curve::output::ContactOut) -
 /// The report section.
 pub fn section(r: &TableResults, report: &mut Report, files: &mut Outputs) -> Result<()> {
     let t = shipped();
-    let v = &t.provenance.report.validation;
     report.heading("Beyond the thesis: a creep table with the exact theory's accuracy");
     report.para(&format!(
-        "The `table` creep model interpolates a table of Kalker's exact theory ({}) over the axis ratio a/b = {:.2} … {:.0}, ν = {:?} and the creepage's magnitude and direction, normalised so that it holds for any size, load, modulus and μ (docs/contact.md §12). At {} random points of its range the builder measured a largest error of {:.2} % of μN in Fx, {:.2} % in Fy and {:.2} % of the full-slip spin moment in Mz (95 % of the points within {:.2} %, {:.2} %, {:.2} %). Below: the table against the exact theory on the same grid, beside FASTSIM and Polach, on the Example #1 contact of the Figure 7 plot (μ = 0.65).",
+        "The `table` creep model interpolates a table of Kalker's exact theory ({}) over the axis ratio a/b = {:.2} … {:.0}, ν = {:?} and the creepage's magnitude and direction, normalised so that it holds for any size, load, modulus and μ (docs/contact.md §12). Checked here against the exact theory on the same grid, {} (seeded random a/b, ν, creepage magnitude and direction). Below: the table beside FASTSIM and Polach on the Example #1 contact of the Figure 7 plot (μ = 0.65).",
         t.provenance.options,
         t.ratio_range().0,
         t.ratio_range().1,
         t.poisson,
-        v.points,
-        100.0 * v.max[0],
-        100.0 * v.max[1],
-        100.0 * v.max[2],
-        100.0 * v.p95[0],
-        100.0 * v.p95[1],
-        100.0 * v.p95[2],
+        crate::commands::table::validation_text(&r.validation),
     ));
     let f7 = &r.figure7;
     files.add(

@@ -441,17 +441,22 @@ fn print_summary(t: &CreepTable) {
     ));
     let v = &r.validation;
     if v.points > 0 {
-        say(format!(
-            "  error at {} random points against the model: max |Δfx| {:.3} %, |Δfy| {:.3} %, |Δmz| {:.3} % (of μN; mz of the pure-spin full-slip moment); 95th percentile {:.3} %, {:.3} %, {:.3} %",
-            v.points,
-            100.0 * v.max[0],
-            100.0 * v.max[1],
-            100.0 * v.max[2],
-            100.0 * v.p95[0],
-            100.0 * v.p95[1],
-            100.0 * v.p95[2]
-        ));
+        say(format!("  error against the model: {}", validation_text(v)));
     }
+}
+
+/// The errors of a validation in words: "at N random points max |Δfx| …".
+pub fn validation_text(v: &wheelrail_contact::creep::table::build::Validation) -> String {
+    format!(
+        "at {} random points max |Δfx| {:.3} %, |Δfy| {:.3} % (of μN), |Δmz| {:.3} % (of the pure-spin full-slip moment); 95 % of the points within {:.3} %, {:.3} %, {:.3} %",
+        v.points,
+        100.0 * v.max[0],
+        100.0 * v.max[1],
+        100.0 * v.max[2],
+        100.0 * v.p95[0],
+        100.0 * v.p95[1],
+        100.0 * v.p95[2]
+    )
 }
 
 /// Reads a table file, naming it in every error.
@@ -525,16 +530,10 @@ pub fn run_check(path: &Path, table_path: &Path, out: Option<PathBuf>, json: boo
     } else {
         let v = &validation;
         say(format!(
-            "{} against {}: at {} random points max |Δfx| {:.3} %, |Δfy| {:.3} %, |Δmz| {:.3} %; 95th percentile {:.3} %, {:.3} %, {:.3} %; worst at ν = {}, a/b = {:.4}, s = {:.4}, θ = {:.4}, ψ = {:.4}",
+            "{} against {}: {}; worst at ν = {}, a/b = {:.4}, s = {:.4}, θ = {:.4}, ψ = {:.4}",
             table_path.display(),
             case.describe,
-            v.points,
-            100.0 * v.max[0],
-            100.0 * v.max[1],
-            100.0 * v.max[2],
-            100.0 * v.p95[0],
-            100.0 * v.p95[1],
-            100.0 * v.p95[2],
+            validation_text(v),
             v.worst_at[0],
             v.worst_at[1],
             v.worst_at[2],
