@@ -128,9 +128,9 @@ enum Command {
 
 #[derive(Subcommand, Debug)]
 enum TableAction {
-    /// Tabulate a creep model over a/b, ν and the creepages ([table] in the case file); resumable.
+    /// Tabulate a creep model over a/b, ν and the creepages (the case file's table section); resumable.
     Build {
-        /// TOML case file with a [table] section (see docs/case-files.md)
+        /// TOML case file with a table section (see docs/case-files.md)
         case: PathBuf,
         /// Print the table's summary as JSON on stdout instead of the text summary.
         #[arg(long)]
@@ -140,9 +140,9 @@ enum TableAction {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
-    /// A table against the model of a case's [table] section: random off-grid errors and the error map.
+    /// A table against the model of a case's table section: random off-grid errors and the error map.
     Check {
-        /// TOML case file with a [table] section naming the model to check against
+        /// TOML case file with a table section naming the model to check against
         case: PathBuf,
         /// the table file (.wrct)
         table: PathBuf,

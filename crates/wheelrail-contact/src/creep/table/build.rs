@@ -279,7 +279,7 @@ pub struct BuildReport {
     pub tolerance: f64,
     /// why the refinement stopped
     pub stopped: String,
-    /// wall-clock time [s], filled in by the caller
+    /// wall-clock time \[s\], filled in by the caller
     pub seconds: f64,
 }
 

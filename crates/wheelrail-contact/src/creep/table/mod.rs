@@ -43,7 +43,7 @@
 //!   assumed.
 //!
 //! The builder ([`build`]) chooses the nodes by the measured interpolation
-//! error; the file format is [`format`]. The default table the binary ships
+//! error; the file format is [`mod@format`]. The default table the binary ships
 //! is documented in docs/contact.md, with its error map.
 //!
 //! # References
