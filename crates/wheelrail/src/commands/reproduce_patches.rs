@@ -50,12 +50,12 @@ pub fn compute() -> Result<PatchRuns> {
 }
 
 /// Sum of a quantity over the contacts of one wheel.
-fn wheel_sum(p: &PointOut, wheel: Side, q: impl Fn(&curve::output::ContactOut) -> f64) -> f64 {
+pub fn wheel_sum(p: &PointOut, wheel: Side, q: impl Fn(&curve::output::ContactOut) -> f64) -> f64 {
     p.contacts.iter().filter(|c| c.wheel == wheel).map(q).sum()
 }
 
 /// The curve of `q` against the curvature 1000/R \[1/km\] over the converged points.
-fn curve_of(points: &[PointOut], q: &dyn Fn(&PointOut) -> f64) -> Vec<(f64, f64)> {
+pub fn curve_of(points: &[PointOut], q: &dyn Fn(&PointOut) -> f64) -> Vec<(f64, f64)> {
     points
         .iter()
         .filter(|p| p.converged)

@@ -7,6 +7,7 @@
 use crate::case::CaseFile;
 use crate::commands::creep;
 use crate::commands::curve::{self, PointOut};
+use crate::commands::reproduce_patches::{curve_of, wheel_sum};
 use crate::output::Outputs;
 use crate::plot::{stacked_svg, Panel, Series};
 use crate::report::Report;
@@ -193,10 +194,6 @@ fn worst(s: &Sweep, model: usize, k: usize) -> f64 {
         .fold(0.0, f64::max)
 }
 
-fn wheel_sum(p: &PointOut, wheel: Side, q: impl Fn(&curve::output::ContactOut) -> f64) -> f64 {
-    p.contacts.iter().filter(|c| c.wheel == wheel).map(q).sum()
-}
-
 /// The report section.
 pub fn section(r: &TableResults, report: &mut Report, files: &mut Outputs) -> Result<()> {
     let t = shipped();
@@ -296,13 +293,6 @@ pub fn section(r: &TableResults, report: &mut Report, files: &mut Outputs) -> Re
     report.para(&format!("Steady curving with the table: the free S1002/UIC60 wheelset of the section above (axle load 137.8 kN, μ = 0.3, V = 20 m/s, radius 3000 → 150 m) on Hertz ellipses with the exact theory on 32 × 32 elements, the table built from it, and the thesis' heuristic law. Time per point (this 2-core machine, release build): {}.",
         r.curving.iter().map(|c| format!("{} {:.3} s", c.model, c.seconds)).collect::<Vec<_>>().join(", ")));
     let label = "curvature 1000/R [1/km]";
-    let curve_of = |run: &CurveRun, q: &dyn Fn(&PointOut) -> f64| -> Vec<(f64, f64)> {
-        run.points
-            .iter()
-            .filter(|p| p.converged)
-            .filter_map(|p| p.radius.map(|rad| (1e3 / rad, q(p))))
-            .collect()
-    };
     let panel = |title: &str, y: &str, q: &dyn Fn(&PointOut) -> f64| Panel {
         title: title.into(),
         x_label: label.into(),
@@ -313,9 +303,9 @@ pub fn section(r: &TableResults, report: &mut Report, files: &mut Outputs) -> Re
             .enumerate()
             .map(|(i, run)| {
                 if i == 0 {
-                    Series::points(&run.model, curve_of(run, q))
+                    Series::points(&run.model, curve_of(&run.points, q))
                 } else {
-                    Series::line(&run.model, curve_of(run, q))
+                    Series::line(&run.model, curve_of(&run.points, q))
                 }
             })
             .collect(),

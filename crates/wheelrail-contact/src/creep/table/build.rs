@@ -374,6 +374,13 @@ struct Builder<'a> {
     evaluations: usize,
 }
 
+/// The table's error at one point against the model's value: |Δfx|,
+/// |Δfy| in μN and |Δmz| in the full-slip spin moment m_fs of the point's a/b.
+fn point_error(q: &Query, table: &[f64; 3], model: &[f64; 3]) -> [f64; 3] {
+    let scale = [1.0, 1.0, super::param::spin_scale(q.ratio)];
+    [0, 1, 2].map(|k| (table[k] - model[k]).abs() / scale[k])
+}
+
 /// A small deterministic generator (SplitMix64) for the measuring points.
 struct Rng(u64);
 
@@ -556,32 +563,22 @@ impl Builder<'_> {
         })
     }
 
-    /// The scaling L at ln(a/b) = q as the table interpolates it (cubic
-    /// through the nodes'): only to place a measuring point.
-    fn scale_at(&self, nu: f64, q: f64) -> [f64; 3] {
-        let axis = Axis::new(self.axes[0].clone()).expect("the builder's axes are increasing");
-        let st = axis.stencil(q);
-        let mut l = [0.0; 3];
-        for (j, w) in st.weights.iter().enumerate() {
-            let lj = self.linear[&(nu.to_bits(), self.axes[0][st.first + j].to_bits())].1;
-            for k in 0..3 {
-                l[k] += w * lj[k];
-            }
-        }
-        l
-    }
-
     /// Compares the table with the source at `points` (ν, ln a/b, s, θ, ψ):
     /// the largest |Δ| of each point.
     fn errors(&mut self, table: &CreepTable, phase: &str, points: &[[f64; 5]]) -> Result<Vec<[f64; 3]>, BuildError> {
+        let source = |e: CreepError| BuildError::Source(e.to_string());
         let queries: Vec<Query> = points
             .iter()
-            .map(|p| Query {
-                nu: p[0],
-                ratio: p[1].exp(),
-                u: node_creepage(p[2], p[3], p[4], self.scale_at(p[0], p[1])),
+            .map(|p| {
+                // any creepage will do; the table's own scaling puts it at (s, θ, ψ)
+                let l = table.scale_at(table.poisson_index(p[0]).map_err(source)?, p[1]);
+                Ok(Query {
+                    nu: p[0],
+                    ratio: p[1].exp(),
+                    u: node_creepage(p[2], p[3], p[4], l),
+                })
             })
-            .collect();
+            .collect::<Result<_, BuildError>>()?;
         self.fill(phase, &queries)?;
         queries
             .iter()
@@ -590,9 +587,7 @@ impl Builder<'_> {
                 let t = table
                     .normalised_limited(p[0], p[1], q.u)
                     .map_err(|e| BuildError::Source(e.to_string()))?;
-                let m = self.value(q);
-                let scale = [1.0, 1.0, super::param::spin_scale(q.ratio)];
-                Ok([0, 1, 2].map(|k| (t[k] - m[k]).abs() / scale[k]))
+                Ok(point_error(q, &t, &self.value(q)))
             })
             .collect()
     }
@@ -736,12 +731,6 @@ pub fn validate(
         linear: HashMap::new(),
         evaluations: 0,
     };
-    for (i_nu, &nu) in table.poisson.iter().enumerate() {
-        for (i_q, &q) in table.ratio.nodes.iter().enumerate() {
-            let sl = table.slice(i_nu, i_q);
-            b.linear.insert((nu.to_bits(), q.to_bits()), (sl.linear, sl.scale));
-        }
-    }
     let mut rng = Rng(seed);
     b.validate(table, &mut rng)
 }
@@ -869,9 +858,8 @@ pub fn error_map(
         let t = table
             .normalised_limited(q.nu, q.ratio.ln(), q.u)
             .map_err(|e| BuildError::Source(e.to_string()))?;
-        let scale = [1.0, 1.0, super::param::spin_scale(q.ratio)];
-        let e = (0..3).map(|k| (t[k] - v[k]).abs() / scale[k]).fold(0.0, f64::max);
-        max[c] = f64::max(max[c], e);
+        let e = point_error(q, &t, &v);
+        max[c] = f64::max(max[c], e[0].max(e[1]).max(e[2]));
     }
     Ok(ErrorMap { ln_ratio, s, max })
 }

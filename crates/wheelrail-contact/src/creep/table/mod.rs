@@ -159,6 +159,26 @@ impl CreepTable {
         &self.slices[i_nu * self.ratio.len() + i_ratio]
     }
 
+    /// The scaling L at ln(a/b) = `ln_ratio` for the ν of index `i_nu`
+    /// (module docs, "Interpolation").
+    pub(crate) fn scale_at(&self, i_nu: usize, ln_ratio: f64) -> [f64; 3] {
+        self.scale_of(i_nu, &self.ratio.stencil(ln_ratio))
+    }
+
+    /// The scaling on the ln(a/b) stencil `sq`: the cubic through the
+    /// nodes' scalings, so that at a node it is the node's own and the
+    /// nodes' values are read at the coordinates they were computed at.
+    fn scale_of(&self, i_nu: usize, sq: &interp::Stencil) -> [f64; 3] {
+        let mut l = [0.0; 3];
+        for (j, wj) in sq.weights.iter().enumerate() {
+            let sc = self.slice(i_nu, sq.first + j).scale;
+            for k in 0..3 {
+                l[k] += wj * sc[k];
+            }
+        }
+        l
+    }
+
     /// Adds `weight` × h interpolated in (s, θ, ψ) on one slice to `h`.
     fn add_slice(&self, slice: &Slice, weight: f64, st: [&interp::Stencil; 3], h: &mut [f64; 3]) {
         let [ss, st, sp] = st;
@@ -194,17 +214,7 @@ impl CreepTable {
             });
         }
         let sq = self.ratio.stencil(ln_ratio);
-        // the scaling at ln(a/b): the cubic through the nodes' scalings, so
-        // that at a node it is the node's own and the nodes' values are
-        // read at the coordinates they were computed at (module docs)
-        let mut l = [0.0; 3];
-        for (j, wj) in sq.weights.iter().enumerate() {
-            let sc = self.slice(i_nu, sq.first + j).scale;
-            for k in 0..3 {
-                l[k] += wj * sc[k];
-            }
-        }
-        let p = Polar::of(u, l);
+        let p = Polar::of(u, self.scale_of(i_nu, &sq));
         let stencils = [
             self.s.stencil(p.s),
             self.theta.stencil(p.theta),
