@@ -139,6 +139,21 @@ impl Comparison {
     }
 }
 
+/// The row of `rows` farthest from its reference or thesis value
+/// (`by` is [`Comparison::vs_reference`] or [`Comparison::vs_thesis`]):
+/// its quantity and the relative difference, for a section's "what this
+/// shows" line.
+pub fn worst(rows: &[Comparison], by: fn(&Comparison) -> Option<f64>) -> Option<(&str, f64)> {
+    rows.iter()
+        .filter_map(|r| by(r).filter(|d| d.is_finite()).map(|d| (r.quantity.as_str(), d)))
+        .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+}
+
+/// A relative difference as the comparison tables show it ("+2.00 %").
+pub fn percent(d: f64) -> String {
+    pct(Some(d))
+}
+
 /// Escapes text for HTML.
 pub fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -214,6 +229,10 @@ struct Section {
     id: String,
     title: String,
     figures: Vec<usize>,
+    /// where in the body the heading ends (the "what this shows" line goes there)
+    after_heading: usize,
+    /// the section's "what this shows" line
+    shows: Option<String>,
 }
 
 /// A report being built.
@@ -234,7 +253,17 @@ impl Report {
             id,
             title: text.to_string(),
             figures: Vec::new(),
+            after_heading: self.body.len(),
+            shows: None,
         });
+    }
+    /// The current section's "what this shows" line: what a reader should
+    /// take from it, with its numbers. Shown right under the heading, so it
+    /// may be given once the section's results are known.
+    pub fn shows(&mut self, text: &str) {
+        if let Some(sec) = self.sections.last_mut() {
+            sec.shows = Some(text.to_string());
+        }
     }
     /// A paragraph of plain text (escaped).
     pub fn para(&mut self, text: &str) {
@@ -398,8 +427,26 @@ impl Report {
             i = esc(intro),
             css = CSS,
             toc = self.contents(),
-            b = self.body
+            b = self.body_with_shows()
         )
+    }
+    /// The body with each section's "what this shows" line under its heading.
+    fn body_with_shows(&self) -> String {
+        let mut out = String::with_capacity(self.body.len() + 256 * self.sections.len());
+        let mut from = 0;
+        for sec in &self.sections {
+            if let Some(text) = &sec.shows {
+                out.push_str(&self.body[from..sec.after_heading]);
+                let _ = writeln!(
+                    out,
+                    "<p class=\"shows\"><strong>What this shows:</strong> {}</p>",
+                    esc(text)
+                );
+                from = sec.after_heading;
+            }
+        }
+        out.push_str(&self.body[from..]);
+        out
     }
 }
 
@@ -414,6 +461,7 @@ th{background:#eee}
 td.num,th.num{text-align:right}
 td.num{white-space:nowrap;overflow-wrap:normal}
 p.units{font-size:90%;color:#555;margin-bottom:0}
+p.shows{background:#f3f6fa;border-left:4px solid #5b7fa6;padding:0.4em 0.8em}
 figure{margin:1.5em 0}
 img{max-width:100%;height:auto;border:1px solid #ddd}
 figcaption{font-size:90%;color:#444}
@@ -492,7 +540,13 @@ mod tests {
         r.heading("Two");
         assert_eq!(r.figure("c.svg", "third"), 3);
         r.heading("Three");
+        r.shows("the third's result");
         let html = r.html("T", "i");
+        // the line sits under its own heading, before the section's body
+        assert!(
+            html.contains("3. Three</h2>\n<p class=\"shows\"><strong>What this shows:</strong> the third's result</p>"),
+            "{html}"
+        );
         assert!(html.contains("<h2 id=\"s2\">2. Two</h2>"));
         assert!(html.contains("<a href=\"#s1\">One</a> (Figures <a href=\"#fig1\">1</a>–<a href=\"#fig2\">2</a>)"));
         assert!(html.contains("<a href=\"#s2\">Two</a> (<a href=\"#fig3\">Figure 3</a>)"));

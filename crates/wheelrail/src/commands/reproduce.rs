@@ -9,12 +9,13 @@ use crate::case::CaseFile;
 use crate::commands::{creep, geometry, hertz};
 use crate::output::{say, Outputs, Written};
 use crate::plot::{panel_svg, Series};
-use crate::report::{Comparison, Report, Unit};
+use crate::report::{self, Comparison, Report, Unit};
 use crate::thesis;
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
+use wheelrail_core::fmt::Sig;
 use wheelrail_core::units::{FOOT, INCH, PSI};
 use wheelrail_geometry::{ContactTable, Jump};
 
@@ -253,6 +254,16 @@ fn example1_section(o: &hertz::HertzOut, report: &mut Report, files: &mut Output
             .reference(thesis::EX1_BOUSSINESQ_TAU_OCT_PA, boussinesq),
     ];
     report.comparisons(&rows);
+    if let (Some((q_ref, d_ref)), Some((q_th, d_th))) = (
+        report::worst(&rows, Comparison::vs_reference),
+        report::worst(&rows, Comparison::vs_thesis),
+    ) {
+        report.shows(&format!(
+            "wheelrail's exact Hertz solution agrees with an independent quadrature of the Hertz integrals to a relative {} at worst ({q_ref}); the thesis' numbers, read off Boresi's graphs, differ from it by up to {} ({q_th}): the reading error of the graphs, not a difference of theory.",
+            Sig(d_ref.abs()),
+            report::percent(d_th),
+        ));
+    }
     report.para(&format!(
         "The thesis' a is 3 % high because its graph-read k = 0.70 stands for the exact b/a = {:.4}; b and σmax agree within the graphs' reading precision. Kalker's linear coefficients at g = a/b = {:.4}, ν = {:.2} (Kalker 1990, Table E.3, interpolated): C11 = {:.4}, C22 = {:.4}, C23 = {:.4}; C33 is not tabulated in our source and comes with the exact half-space solver. Creep-force matrix (eq. 2.12, force on the wheel = −f·creepage): f11 = c²GC22 = {:.4e} N, f12 = c³GC23 = {:.4e} N m, f33 = c²GC11 = {:.4e} N, with c = √(ab) = {:.4} mm and G = {:.2} GPa.",
         h.b / h.a, h.g, k.nu, k.coefficients.c11, k.coefficients.c22, k.coefficients.c23, k.matrix.f11, k.matrix.f12, k.matrix.f33, h.c * 1e3, k.g_modulus / 1e9
@@ -332,6 +343,12 @@ fn geometry_section(
         ));
     }
     report.comparisons(&rows);
+    let n_left = left_jumps.len();
+    report.shows(&format!(
+        "for S1002 on UIC60 flange contact begins at a lateral shift of {:.2} mm toward the left and {:.2} mm toward the right; before that the contact point jumps {n_left} times across the tread toward the left (table), the shifts where one contact point and its curvatures stop describing the contact and the curving solver must switch regime.",
+        table.x_f_left.unwrap_or(f64::NAN) * mm,
+        table.x_f_right.unwrap_or(f64::NAN).abs() * mm,
+    ));
     let jump_rows: Vec<Vec<String>> = table
         .jumps
         .iter()
@@ -449,6 +466,15 @@ fn figure7_section(
         );
     }
     report.comparisons(&rows);
+    let vs: Vec<String> = rows
+        .iter()
+        .zip(["linear", "heuristic", "FASTSIM", "Polach"])
+        .filter_map(|(r, name)| r.vs_reference().map(|d| format!("{name} {}", report::percent(d))))
+        .collect();
+    report.shows(&format!(
+        "all models start on the linear theory and saturate at μN; in between they differ. At the thesis' small creepage ξ = {xi} they differ from Kalker's exact theory by: {}.",
+        vs.join(", ")
+    ));
     // the thesis' finite-element values as context: a different model, not a reproduction
     let mut table = Vec::new();
     for (sis, value) in thesis::TABLE1_FE_NORMALISED {

@@ -425,6 +425,10 @@ pub fn section(report: &mut Report, files: &mut Outputs) -> Result<CurvingOut> {
         2.0 * thesis::CURVE_SEMI_GAUGE_FT * FOOT * c1.prepared.geometry.nominal_radius() / (thesis::CURVE_RADIUS_FT * FOOT) * 1e3,
     ));
 
+    report.shows(&format!(
+        "the thesis' curving behaviour is reproduced in its trends with another profile pair: on a large radius the free wheelset runs in single-point contact with a lateral shift and yaw that grow with the cant deficiency (case 1); as the radius falls it moves out until it flanges at x_f = {:.2} mm (case 2), after which the yaw, the spin change and the two-point forces take up the curving moment. The numbers differ from the thesis' because the profiles do.",
+        xf_ours * 1e3
+    ));
     let label = "cant deficiency φ_D [rad]";
     let figs: [(&CurvingRun, [Figure; 3]); 2] = [
         (

@@ -19,7 +19,7 @@ use crate::commands::contact::{self, ContactCase, NormalPatch, PatchTotals, Prob
 use crate::commands::creep;
 use crate::output::Outputs;
 use crate::plot::{panel_svg, Panel, Series};
-use crate::report::{Comparison, Report, Unit};
+use crate::report::{self, Comparison, Report, Unit};
 use crate::thesis;
 use anyhow::{bail, Context, Result};
 use serde::Serialize;
@@ -273,6 +273,13 @@ pub fn sections(
             .reference(thesis::EX1_MPMATH_APPROACH_M, src),
     ];
     report.comparisons(&ex1_rows);
+    if let Some((q, d)) = report::worst(&ex1_rows, Comparison::vs_reference) {
+        report.shows(&format!(
+            "Kalker's exact theory on {n}×{n} elements reproduces exact Hertz for Example #1 to {} at worst ({q}): the discretisation error of piecewise-constant pressure, the yardstick for any other discretisation of this contact (the finite elements among them).",
+            report::percent(d),
+            n = FIG19_GRID,
+        ));
+    }
     let panel = Panel {
         title: format!("Example #1 pressure, exact theory {FIG19_GRID}×{FIG19_GRID} against Hertz (thesis Figure 19)"),
         x_label: "position along the axis [mm]".into(),
@@ -377,6 +384,12 @@ pub fn sections(
             .reference(std::f64::consts::PI * h.a * h.b, "Example #1 Hertz πab, for scale"),
     ];
     report.comparisons(&ex2_rows);
+    report.shows(&format!(
+        "with a jump of lateral curvature at the contact point the patch is no ellipse: it reaches {:.2} mm toward the flat side and {:.2} mm toward the curved side, and its peak pressure is {} that of the Example #1 Hertz contact with the same load; a Hertz ellipse from either side's curvature would miss both.",
+        -y_lo * 1e3,
+        y_hi * 1e3,
+        report::percent(p2.normal.p_max / h.p0 - 1.0),
+    ));
 
     // (c) Figure 7 with the exact theory
     report.heading("The creep-force models against Kalker's exact theory (thesis Figure 7)");
@@ -439,6 +452,12 @@ pub fn sections(
         );
     }
     report.comparisons(&f7_rows);
+    if let (Some(&(n0, v0, _)), Some(&(n1, v1, _))) = (r.convergence.first(), r.convergence.last()) {
+        report.shows(&format!(
+            "the exact theory, the reference of the models, has converged with its grid at the thesis' small creepage (F/(μN) changes by {} from {n0}×{n0} to {n1}×{n1} elements) and reaches Coulomb's μN in full slip; the table beside it says how far each faster model is from it.",
+            report::percent(v0 / v1 - 1.0),
+        ));
+    }
     let c = &r.convergence;
     if c.len() == 3 {
         let ratio = (c[0].1 - c[1].1) / (c[1].1 - c[2].1);

@@ -175,6 +175,10 @@ pub fn section(runs: &PatchRuns, report: &mut Report, files: &mut Outputs) -> Re
         worst(&yaw),
         worst(&fy(Side::Left)),
     ));
+    report.shows(&format!(
+        "on real profiles a Hertz ellipse is not a safe simplification for curving: near the tread jumps the wheelset's lateral shift differs by up to {dx_max:.2} mm between the ellipse and the real patch, while on sharp curves with the contact on the flange root they agree to {:.1} % in yaw.",
+        worst(&yaw),
+    ));
     files.add("curving_hertz_points.csv", curve::points_csv(&runs.hertz)?);
     files.add("curving_profiles_points.csv", curve::points_csv(&runs.profiles)?);
     Ok(())

@@ -206,6 +206,36 @@ pub fn section(r: &TableResults, report: &mut Report, files: &mut Outputs) -> Re
         t.poisson,
         crate::commands::table::validation_text(&r.validation),
     ));
+    let v = &r.validation;
+    // each model's largest error against the exact theory along the two sweeps below, % of μN
+    let sweep_err = |name: &str| -> f64 {
+        [(&r.figure7, 0), (&r.spin, 1)]
+            .iter()
+            .filter_map(|(s, k)| {
+                let exact = &s.models.first()?.1;
+                let (_, m) = s.models.iter().find(|(n, _)| n.starts_with(name))?;
+                Some(
+                    m.iter()
+                        .zip(exact)
+                        .map(|(a, b)| 100.0 * (a[*k] - b[*k]).abs())
+                        .fold(0.0, f64::max),
+                )
+            })
+            .fold(0.0, f64::max)
+    };
+    report.shows(&format!(
+        "an interpolated table gives the exact theory's creep forces at a fast model's cost: at {} random points its largest error is {:.1} % of μN in Fx, {:.1} % in Fy and {:.1} % in the spin moment (95 % of the points within {:.1} %, {:.1} %, {:.1} %); along the two sweeps below it is off by at most {:.1} % of μN, FASTSIM by {:.1} % and Polach by {:.1} %. It is not yet within 1 % everywhere.",
+        v.points,
+        100.0 * v.max[0],
+        100.0 * v.max[1],
+        100.0 * v.max[2],
+        100.0 * v.p95[0],
+        100.0 * v.p95[1],
+        100.0 * v.p95[2],
+        sweep_err("table"),
+        sweep_err("fastsim"),
+        sweep_err("polach"),
+    ));
     let f7 = &r.figure7;
     files.add(
         "table_figure7.svg",
