@@ -15,8 +15,29 @@
 //!          12 (4-5) 13 (5-6) 14 (6-7)  15 (7-4)
 //!          16 (0-4) 17 (1-5) 18 (2-6)  19 (3-7)
 //! ```
+//!
+//! # Modules
+//!
+//! * [`structured`]: the tensor-product block every body is mapped from;
+//! * [`body`]: the wheel (surface of revolution) and rail (extrusion)
+//!   blocks around a contact, in the contact solver's frame, with the
+//!   thesis' node sets;
+//! * [`surface`]: the potential-contact faces, cell by cell of the
+//!   solver's grid;
+//! * [`analytic`]: the thesis' Example #1 and #2 bodies;
+//! * [`options`]: sizes, grading, element kind, and the errors.
 
+pub mod analytic;
+pub mod body;
+mod grading;
+pub mod options;
 pub mod structured;
+pub mod surface;
+
+pub use analytic::{BodyPair, CrossedBodies, Crown};
+pub use body::{rail_extrusion, wheel_of_revolution, BodyKind, BodyMesh};
+pub use options::{MeshError, MeshOptions, SemiAxes, Size};
+pub use surface::{ContactSurface, HexFace, SurfaceFace};
 
 use std::collections::BTreeMap;
 
