@@ -8,3 +8,4 @@
 //! from the rail into the wheel (see docs/fem.md).
 
 pub mod mesh;
+pub mod vtk;
