@@ -301,7 +301,11 @@ fn every_element_is_right_handed() {
         let pair = CrossedBodies::moas_example2()
             .mesh(&grid, SEMI, &options(kind, 1))
             .unwrap();
-        for body in [&pair.wheel, &pair.rail] {
+        // and wheels on axles inclined as at a flange contact, either side
+        let o = options(kind, 1);
+        let incline = |a: f64| wheelrail_fem::mesh::wheel_of_inclined_revolution(&grid, SEMI, &o, 0.46, a, |_| 0.0);
+        let (left, right) = (incline(-1.2).unwrap(), incline(1.2).unwrap());
+        for body in [&pair.wheel, &pair.rail, &left, &right] {
             let m = &body.mesh;
             for e in 0..m.n_elements() {
                 let el = m.element(e);
@@ -408,5 +412,75 @@ fn default_meshes_stay_within_the_dof_budget() {
                 }
             }
         }
+    }
+}
+
+#[test]
+fn a_coned_wheel_on_an_inclined_axle_is_the_exact_cone() {
+    // A cone of half-angle α touching the contact plane along the line
+    // x = 0, z = 0 (a coned tread at contact angle α; its cross-section
+    // profile is straight, rise 0). Closed form for the generatrix point at
+    // lateral y0, turned by θ = s/r0 about the axle: radius ρ = r0 + y0 sin α,
+    // x = ρ sin θ, y = y0 − ρ sin α (1 − cos θ), z = ρ cos α (1 − cos θ);
+    // z ≈ cos α x²/(2ρ), the rolling-direction curvature cos δ / r of
+    // docs/conventions.md.
+    let grid = ex1_grid(8);
+    let (r0, alpha) = (0.46, 0.3);
+    for kind in [ElementKind::Hex20, ElementKind::Hex8] {
+        let o = options(kind, 1);
+        let wheel = wheelrail_fem::mesh::wheel_of_inclined_revolution(&grid, SEMI, &o, r0, alpha, |_| 0.0).unwrap();
+        for k in 0..grid.len() {
+            for face in wheel.surface.cell_faces(k) {
+                for (a, &n) in face.nodes.iter().enumerate() {
+                    let (s, y0) = expected_xy(&grid, 1, k, 0, a);
+                    let (theta, rho) = (s / r0, r0 + y0 * alpha.sin());
+                    let p = wheel.mesh.nodes[n];
+                    let expected = [
+                        rho * theta.sin(),
+                        y0 - rho * alpha.sin() * (1.0 - theta.cos()),
+                        rho * alpha.cos() * (1.0 - theta.cos()),
+                    ];
+                    for d in 0..3 {
+                        assert!((p[d] - expected[d]).abs() < 1e-15 * r0 * 8.0, "{p:?} vs {expected:?}");
+                    }
+                    let q = wheel.parameters[n];
+                    assert!(close(q[0], s, r0) && close(q[1], y0, r0), "surface coordinates {q:?}");
+                }
+            }
+        }
+        // rotation by one cell about the axle maps nodes onto nodes (steady rolling)
+        let (sa, ca) = alpha.sin_cos();
+        let dtheta = grid.dx / r0;
+        let centre = [0.0, -r0 * sa, r0 * ca];
+        let turn = |p: [f64; 3]| {
+            // rotate about the axle through `centre` along (0, cos α, sin α) by dθ
+            let v = [p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]];
+            let axial = v[1] * ca + v[2] * sa;
+            let radial_n = -v[1] * sa + v[2] * ca; // component along e_n
+            let (st, ct) = dtheta.sin_cos();
+            let x = v[0] * ct - radial_n * st;
+            let n = v[0] * st + radial_n * ct;
+            [
+                x + centre[0],
+                axial * ca - n * sa + centre[1],
+                axial * sa + n * ca + centre[2],
+            ]
+        };
+        let all: std::collections::BTreeSet<[i64; 3]> = wheel.mesh.nodes.iter().map(|&p| key(p)).collect();
+        let s_last = wheel.parameters.iter().map(|p| p[0]).fold(f64::MIN, f64::max);
+        let mut turned = 0;
+        for (n, &p) in wheel.mesh.nodes.iter().enumerate() {
+            if wheel.parameters[n][0] + grid.dx < s_last + 1e-12 {
+                let q = key(turn(p));
+                let found = [-1, 0, 1].iter().any(|e| {
+                    [-1, 0, 1]
+                        .iter()
+                        .any(|f| [-1, 0, 1].iter().any(|g| all.contains(&[q[0] + e, q[1] + f, q[2] + g])))
+                });
+                assert!(found, "node {n} turned by one cell is not a node");
+                turned += 1;
+            }
+        }
+        assert!(turned > wheel.mesh.nodes.len() / 2);
     }
 }

@@ -257,6 +257,8 @@ fn union(mesh: &Mesh, a: &str, b: &str) -> Vec<usize> {
 /// height `rolling_radius` r0 \[m\], of lateral profile `rise` g_w(y) \[m\]
 /// (the height of the surface above the contact plane at x = 0; g_w(0) = 0),
 /// meshed on `grid` (module doc: x is arc length on the rolling circle).
+/// The analytic bodies' case of [`wheel_of_inclined_revolution`] with
+/// axle angle 0.
 ///
 /// # Errors
 /// [`MeshError::InvalidOption`] for options, semi-axes, grid or a rolling
@@ -271,6 +273,56 @@ pub fn wheel_of_revolution(
     rolling_radius: f64,
     rise: impl Fn(f64) -> f64,
 ) -> Result<BodyMesh, MeshError> {
+    wheel_of_inclined_revolution(grid, semi, options, rolling_radius, 0.0, rise)
+}
+
+/// The largest |axle angle| accepted \[rad\] (75°: flange contacts reach
+/// 60–70°).
+pub const MAX_AXLE_ANGLE: f64 = 75.0 * std::f64::consts::PI / 180.0;
+
+/// The wheel block of a surface of revolution whose axle is inclined to
+/// the contact plane by `axle_angle` α \[rad\] in the cross-section x = 0
+/// (a real wheel at contact angle δ: α = −δ on the left wheel, +δ on the
+/// right, where y = −s; 0 for the analytic bodies).
+///
+/// ```text
+///   cross-section x = 0 (contact frame):     z ↑      e_a = (cos α, sin α)  axle direction
+///                                             │  ·C   e_n = (−sin α, cos α)
+///        axle ────────·──────── (angle α)     │ ╱     C = r0 e_n: the foot of the
+///                                             │╱      perpendicular from O to the axle
+///   ══════════════════════════════════════════O═════→ y   (contact plane z = 0)
+/// ```
+///
+/// The cross-section of the block at θ = 0 is meshed as for the straight
+/// axle: node (y, d) at `z0 = g_w(y)(1 − d/D) + d` (surface at d = 0, the
+/// plane z = D on top); each node of it has axial position
+/// `a = (P − C)·e_a` and radius `ρ = −(P − C)·e_n`, and is rotated about the
+/// axle by `θ = s/r0`:
+///
+/// ```text
+///   P(s, y, d) = C + a e_a − ρ cos θ e_n + ρ sin θ e_x
+/// ```
+///
+/// The mesh is therefore exactly invariant under rotation by one cell (what
+/// steady rolling needs). Its surface nodes carry the cell's x as arc
+/// length and the cell's y as their y at θ = 0 (their surface coordinates,
+/// [`BodyMesh::parameters`]); for α ≠ 0 rotation moves a material point
+/// laterally in the contact frame by `−ρ sin α (1 − cos θ) ≈ −x² sin α/(2ρ)`,
+/// the lateral drift that the planar gap of `wheelrail-geometry` neglects
+/// too. For α = 0 this is the mapping of the module doc.
+///
+/// # Errors
+/// As [`wheel_of_revolution`]; also `axle_angle` beyond
+/// [`MAX_AXLE_ANGLE`], and a node closer to the axle than r0/2
+/// ([`MeshError::Surface`]).
+pub fn wheel_of_inclined_revolution(
+    grid: &Grid,
+    semi: SemiAxes,
+    options: &MeshOptions,
+    rolling_radius: f64,
+    axle_angle: f64,
+    rise: impl Fn(f64) -> f64,
+) -> Result<BodyMesh, MeshError> {
     let l = ladders(grid, semi, options)?;
     let r0 = rolling_radius;
     let depth = *l.ds.last().expect("a depth ladder has nodes");
@@ -279,6 +331,13 @@ pub fn wheel_of_revolution(
             field: "rolling_radius",
             value: r0,
             expected: "a finite radius > 0 [m]",
+        });
+    }
+    if axle_angle.is_nan() || axle_angle.abs() > MAX_AXLE_ANGLE {
+        return Err(MeshError::InvalidOption {
+            field: "axle_angle",
+            value: axle_angle,
+            expected: "an axle inclination to the contact plane within ±75° [rad]",
         });
     }
     if depth >= 0.5 * r0 {
@@ -297,12 +356,37 @@ pub fn wheel_of_revolution(
         });
     }
     check_profile("wheel", &l.ys, depth, &rise)?;
+    let (sa, ca) = axle_angle.sin_cos();
+    let (e_a, e_n) = ([ca, sa], [-sa, ca]);
+    let centre = [r0 * e_n[0], r0 * e_n[1]];
+    // axial position and radius of a cross-section point (y, z)
+    let axial_radial = |y: f64, z: f64| {
+        let (py, pz) = (y - centre[0], z - centre[1]);
+        (py * e_a[0] + pz * e_a[1], -(py * e_n[0] + pz * e_n[1]))
+    };
+    for &y in &l.ys {
+        for &d in &[0.0, depth] {
+            let (_, rho) = axial_radial(y, rise(y) * (1.0 - d / depth) + d);
+            if rho.is_nan() || rho <= 0.5 * r0 {
+                return Err(MeshError::Surface {
+                    body: "wheel",
+                    y,
+                    value: rho,
+                    problem: "a node of the block lies closer to the axle than half the rolling radius",
+                });
+            }
+        }
+    }
     let block = Block::new(options.kind, &l.xs, &l.ys, &l.ds);
     let parameters = block.mesh.nodes.clone();
     let block = block.map(|[s, y, d]| {
-        let theta = s / r0;
-        let rho = r0 - rise(y) * (1.0 - d / depth) - d;
-        [rho * theta.sin(), y, r0 - rho * theta.cos()]
+        let (a, rho) = axial_radial(y, rise(y) * (1.0 - d / depth) + d);
+        let (st, ct) = (s / r0).sin_cos();
+        [
+            rho * st,
+            centre[0] + a * e_a[0] - rho * ct * e_n[0],
+            centre[1] + a * e_a[1] - rho * ct * e_n[1],
+        ]
     });
     let surface = contact_surface(grid, options, &block, &l, HexFace::TMinus);
     let mut mesh = block.mesh;

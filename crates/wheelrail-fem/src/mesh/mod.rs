@@ -35,7 +35,7 @@ pub mod structured;
 pub mod surface;
 
 pub use analytic::{BodyPair, CrossedBodies, Crown};
-pub use body::{rail_extrusion, wheel_of_revolution, BodyKind, BodyMesh};
+pub use body::{rail_extrusion, wheel_of_inclined_revolution, wheel_of_revolution, BodyKind, BodyMesh};
 pub use options::{MeshError, MeshOptions, SemiAxes, Size};
 pub use surface::{ContactSurface, HexFace, SurfaceFace};
 
