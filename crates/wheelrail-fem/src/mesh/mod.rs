@@ -25,18 +25,22 @@
 //! * [`surface`]: the potential-contact faces, cell by cell of the
 //!   solver's grid;
 //! * [`analytic`]: the thesis' Example #1 and #2 bodies;
+//! * [`profiles`]: the wheel and rail of a real wheelset from its
+//!   profiles, on the geometry crate's gap surface;
 //! * [`options`]: sizes, grading, element kind, and the errors.
 
 pub mod analytic;
 pub mod body;
 mod grading;
 pub mod options;
+pub mod profiles;
 pub mod structured;
 pub mod surface;
 
 pub use analytic::{BodyPair, CrossedBodies, Crown};
 pub use body::{rail_extrusion, wheel_of_inclined_revolution, wheel_of_revolution, BodyKind, BodyMesh};
 pub use options::{MeshError, MeshOptions, SemiAxes, Size};
+pub use profiles::ProfileContact;
 pub use surface::{ContactSurface, HexFace, SurfaceFace};
 
 use std::collections::BTreeMap;
