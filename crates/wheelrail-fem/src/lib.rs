@@ -6,6 +6,12 @@
 //! Frames: every body is meshed in the contact frame of the exact solver,
 //! x along the rolling direction, y lateral, z the contact normal pointing
 //! from the rail into the wheel (see docs/fem.md).
+//!
+//! * [`mesh`]: hexahedral meshes — the structured block, the wheel (surface
+//!   of revolution) and rail (extrusion) blocks around a contact with the
+//!   thesis' node sets, their potential-contact faces on the exact solver's
+//!   grid, analytic and real-profile bodies;
+//! * [`vtk`]: `.vtu` files of a mesh and its results for ParaView.
 
 pub mod mesh;
 pub mod vtk;

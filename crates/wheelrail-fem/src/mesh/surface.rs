@@ -18,6 +18,12 @@
 //!     │   0 ───── 4 ───── 1
 //!     └──────────────→ x (rolling; arc length on the wheel)
 //! ```
+//!
+//! The face's parent axes give r × s along +z: the rail's outward normal
+//! (its contact face is the element face t = +1) and the wheel's inward
+//! one (its contact face is t = −1). The contact pressure pushes the
+//! wheel toward +z and the rail toward −z: into each body, whichever way
+//! its face's parent normal points.
 
 use super::ElementKind;
 use wheelrail_contact::exact::Grid;
