@@ -117,3 +117,44 @@ fn mbench_s1002_uic60_meshes_give_the_solvers_gap() {
         }
     }
 }
+
+/// Source: mirror symmetry of a symmetric wheelset (docs/conventions.md):
+/// the left wheel at shift +y and the right wheel at −y see the same gap
+/// h0(s), and patch y = σ s, so the right wheel's and rail's meshes are the
+/// left ones mirrored in the x–z plane (y → −y), node for node within
+/// 1e-10 m (the two contact searches converge independently).
+#[test]
+fn mbench_s1002_uic60_meshes_are_mirror_images_left_and_right() {
+    use std::collections::BTreeSet;
+    let (wheelset, track) = mbench();
+    let solver = ContactSolver::new(&wheelset, &track, SearchOptions::default()).unwrap();
+    let grid = Grid::new(8, 8, -4e-3, 4e-3, -4e-3, 4e-3).unwrap();
+    let semi = SemiAxes { a: 3e-3, b: 3e-3 };
+    let options = MeshOptions::default();
+    let mesh = |shift: f64, side: Side| {
+        let row = solver.solve(shift).unwrap();
+        let surfaces = gap_surfaces_for_row(&solver, &row, side, &GapOptions::default()).unwrap();
+        ProfileContact {
+            wheelset: &wheelset,
+            track: &track,
+            solver: &solver,
+            row: &row,
+            side,
+            surface: &surfaces[0],
+        }
+        .mesh(&grid, semi, &options)
+        .unwrap()
+    };
+    let (left, right) = (mesh(3e-3, Side::Left), mesh(-3e-3, Side::Right));
+    let key = |p: [f64; 3]| p.map(|c| (c * 1e10).round() as i64);
+    for (l, r) in [(&left.wheel, &right.wheel), (&left.rail, &right.rail)] {
+        assert_eq!(l.mesh.nodes.len(), r.mesh.nodes.len());
+        let set: BTreeSet<[i64; 3]> = r.mesh.nodes.iter().map(|&p| key(p)).collect();
+        for &[x, y, z] in &l.mesh.nodes {
+            let q = key([x, -y, z]);
+            let near =
+                (-1..=1).any(|a| (-1..=1).any(|b| (-1..=1).any(|c| set.contains(&[q[0] + a, q[1] + b, q[2] + c]))));
+            assert!(near, "left node ({x}, {y}, {z}) has no mirror image on the right");
+        }
+    }
+}
