@@ -6,5 +6,34 @@
 //! Frames: every body is meshed in the contact frame of the exact solver,
 //! x along the rolling direction, y lateral, z the contact normal pointing
 //! from the rail into the wheel (see docs/fem.md).
+//!
+//! # Map
+//!
+//! | module | what |
+//! | --- | --- |
+//! | [`mesh`] | nodes, VTK-ordered connectivity, node sets; the structured block |
+//! | [`element`] | Gauss rules, Hex8/Hex20 shape functions, Jacobian, K_e, strain energy |
+//! | [`material`] | isotropic elasticity, D in Voigt order xx yy zz yz xz xy |
+//! | [`constraint`] | fixed and tied DOFs, the map to the reduced unknowns |
+//! | [`assembly`] | the sparsity pattern once, values per material in parallel |
+//! | [`solve`] | sparse Cholesky (AMD or METIS), static solves, reactions |
+//! | [`stress`] | Gauss-point and nodal stresses, von Mises, principal stresses |
+//! | [`load`] | consistent nodal forces of surface tractions on element faces |
 
+// Index loops mirror the sums of the formulas (Σₐ, Σᵢⱼ) in this crate.
+#![allow(clippy::needless_range_loop)]
+
+pub mod assembly;
+pub mod constraint;
+pub mod element;
+pub mod error;
+pub mod load;
+pub mod material;
 pub mod mesh;
+pub mod solve;
+pub mod stress;
+
+pub use constraint::{Constraints, DofMap};
+pub use error::FemError;
+pub use material::Isotropic;
+pub use solve::{Ordering, SolverOptions, SolverStats, StaticSolver};

@@ -40,7 +40,7 @@ impl Block {
         };
         let l = [m * n[0] + 1, m * n[1] + 1, m * n[2] + 1];
         let coord = |c: &[f64], i: usize| {
-            if i % m == 0 {
+            if i.is_multiple_of(m) {
                 c[i / m]
             } else {
                 0.5 * (c[i / m] + c[i / m + 1])
