@@ -6,14 +6,27 @@
 //!
 //! Two orderings of the reduced unknowns are offered ([`Ordering`]): faer's
 //! approximate minimum degree (AMD, Amestoy, Davis & Duff 1996) and METIS'
-//! nested dissection (`METIS_NodeND`, Karypis & Kumar 1998) on the graph of
-//! the reduced matrix. Measured on structured Hex20 blocks (this machine,
-//! 2 cores, `--release`, example `fem_static_bench`):
+//! nested dissection (`METIS_NodeND`, Karypis & Kumar 1998) on the quotient
+//! graph of the mesh nodes (the unknowns of a node numbered together).
+//! Measured with the example `fem_static_bench` (`--release`, a shared
+//! 2-core machine, faer's supernodal LLᵀ on 2 rayon threads; Hex20 blocks
+//! fixed on one face; nnz(L) counts the values faer stores, dense
+//! supernodal blocks whole):
 //!
 //! ```text
-//! DOF (free)   ordering   order+symbolic   nnz(L) stored   numeric factor
-//!  (see the table in the example's doc and the issue note; filled in below)
+//! block (elements)   DOF (free)          ordering  order+symb.  nnz(L)   numeric   whole   VmHWM
+//! cube 15³            46,848 ( 44,640)   AMD        0.33 s       96.9 M   10.9 s   12.1 s   977 MiB
+//!                                        ND         0.43 s       46.4 M    3.3 s    4.6 s   589 MiB
+//! 40 × 10 × 10        56,463 ( 52,560)   AMD        0.32 s       69.9 M    2.8 s    3.9 s   798 MiB
+//!                                        ND         0.45 s       48.5 M    1.6 s    2.7 s   639 MiB
+//! cube 22³           141,243 (136,620)   AMD        1.32 s      519.6 M  130.7 s  134.5 s  4686 MiB
+//!                                        ND         1.43 s      230.4 M   32.2 s   36.7 s  2521 MiB
+//! 106 × 16 × 16      359,295 (343,296)   ND         3.74 s      570.0 M   69.0 s   78.6 s  6079 MiB
 //! ```
+//!
+//! Nested dissection costs ~0.1 s more to order and halves the fill (4× less
+//! numeric work on the 141k cube), so it is the default where the `metis`
+//! feature (default on) is built; without it, AMD.
 //!
 //! # References
 //! - T. A. Davis, *Direct Methods for Sparse Linear Systems*, SIAM 2006, ch. 4, 7.
@@ -119,7 +132,8 @@ impl StaticSolver {
         let pattern_seconds = t.elapsed().as_secs_f64();
 
         let t = Instant::now();
-        let symbolic = symbolic_factor(&reduction.pattern, options.ordering)?;
+        let groups = node_groups(&map);
+        let symbolic = symbolic_factor(&reduction.pattern, options.ordering, Some(&groups))?;
         let symbolic_seconds = t.elapsed().as_secs_f64();
 
         let mut solver = StaticSolver {
@@ -306,11 +320,40 @@ pub fn node_set_sum(mesh: &Mesh, name: &str, v: &[f64]) -> Result<[f64; 3], FemE
     Ok(s)
 }
 
-/// Ordering and symbolic Cholesky factorisation of an upper-triangular pattern.
+/// The node of each reduced unknown (of its smallest global DOF), renumbered
+/// 0.. over the nodes that have an unknown: the groups of unknowns that
+/// nested dissection orders together.
+pub fn node_groups(map: &DofMap) -> Vec<usize> {
+    let mut group = vec![usize::MAX; map.n_free];
+    let mut node_id = vec![usize::MAX; map.n_dof().div_ceil(3)];
+    let mut next = 0;
+    for (d, s) in map.state.iter().enumerate() {
+        if let crate::constraint::DofState::Free(i) = *s {
+            if group[i] == usize::MAX {
+                let node = d / 3;
+                if node_id[node] == usize::MAX {
+                    node_id[node] = next;
+                    next += 1;
+                }
+                group[i] = node_id[node];
+            }
+        }
+    }
+    group
+}
+
+/// Ordering and symbolic Cholesky factorisation of an upper-triangular
+/// pattern. With `groups` (group id per unknown, ids 0..), nested dissection
+/// orders the quotient graph of the groups (the nodes: 3× fewer vertices,
+/// ~9× fewer edges) and numbers each group's unknowns consecutively.
 ///
 /// # Errors
 /// [`FemError::Sparse`] when faer or METIS fail.
-pub fn symbolic_factor(p: &Pattern, ordering: Ordering) -> Result<SymbolicCholesky<usize>, FemError> {
+pub fn symbolic_factor(
+    p: &Pattern,
+    ordering: Ordering,
+    groups: Option<&[usize]>,
+) -> Result<SymbolicCholesky<usize>, FemError> {
     let a = SymbolicSparseColMatRef::new_checked(p.n, p.n, &p.col_ptr, None, &p.row_idx);
     let err = |e: faer::sparse::FaerError| FemError::Sparse { what: format!("{e:?}") };
     match ordering {
@@ -322,7 +365,14 @@ pub fn symbolic_factor(p: &Pattern, ordering: Ordering) -> Result<SymbolicCholes
         )
         .map_err(err),
         Ordering::NestedDissection => {
-            let (fwd, inv) = nested_dissection(p)?;
+            let (fwd, inv) = match groups {
+                Some(g) => {
+                    let q = quotient(p, g);
+                    let (gfwd, _) = nested_dissection(&q)?;
+                    expand_group_order(g, &gfwd)
+                }
+                None => nested_dissection(p)?,
+            };
             let perm = faer::perm::PermRef::new_checked(&fwd, &inv, p.n);
             factorize_symbolic_cholesky(
                 a,
@@ -333,6 +383,61 @@ pub fn symbolic_factor(p: &Pattern, ordering: Ordering) -> Result<SymbolicCholes
             .map_err(err)
         }
     }
+}
+
+/// The upper pattern of the quotient graph: groups as vertices, an edge
+/// where any two of their unknowns couple.
+fn quotient(p: &Pattern, groups: &[usize]) -> Pattern {
+    let ng = groups.iter().copied().max().map_or(0, |m| m + 1);
+    let mut cols: Vec<Vec<usize>> = vec![Vec::new(); ng];
+    for j in 0..p.n {
+        for &i in &p.row_idx[p.col_ptr[j]..p.col_ptr[j + 1]] {
+            let (a, b) = (groups[i], groups[j]);
+            if a != b {
+                cols[a.max(b)].push(a.min(b));
+            }
+        }
+    }
+    let mut col_ptr = vec![0];
+    let mut row_idx = Vec::new();
+    for c in cols.iter_mut() {
+        c.sort_unstable();
+        c.dedup();
+        row_idx.append(c);
+        col_ptr.push(row_idx.len());
+    }
+    Pattern {
+        n: ng,
+        col_ptr,
+        row_idx,
+    }
+}
+
+/// The unknowns' order (fwd, inv) from the groups' order `gfwd` (fwd\[new\] = old).
+fn expand_group_order(groups: &[usize], gfwd: &[usize]) -> (Vec<usize>, Vec<usize>) {
+    let ng = gfwd.len();
+    let mut start = vec![0usize; ng + 1];
+    for &g in groups {
+        start[g + 1] += 1;
+    }
+    for g in 0..ng {
+        start[g + 1] += start[g];
+    }
+    let mut members = vec![0usize; groups.len()];
+    let mut fill = start.clone();
+    for (i, &g) in groups.iter().enumerate() {
+        members[fill[g]] = i;
+        fill[g] += 1;
+    }
+    let fwd: Vec<usize> = gfwd
+        .iter()
+        .flat_map(|&g| members[start[g]..start[g + 1]].iter().copied())
+        .collect();
+    let mut inv = vec![0; fwd.len()];
+    for (new, &old) in fwd.iter().enumerate() {
+        inv[old] = new;
+    }
+    (fwd, inv)
 }
 
 /// METIS nested dissection of the graph of a symmetric pattern: (fwd, inv)
