@@ -21,7 +21,12 @@
 //! cube 15³        46,848   0.29 s   0.47 s    0.43 s       3.26 s  0.06 s    4.6 s    589 MiB
 //! cube 22³       141,243   0.67 s   2.01 s    1.43 s      32.2 s   0.23 s   36.7 s   2521 MiB
 //! 106 × 16 × 16  359,295   1.26 s   3.69 s    3.74 s      69.0 s   0.59 s   78.6 s   6079 MiB
+//! cube 30³       348,843   1.29 s   3.76 s    4.49 s     161.1 s   0.79 s  171.7 s   7954 MiB
 //! ```
+//!
+//! The cube is the worst case of fill for its size (its separators are
+//! the largest); the rail-like block, long in the rolling direction, is
+//! the shape of the bodies to come and meets the issue's goals.
 
 use std::time::Instant;
 use wheelrail_fem::load::{add_pressure, faces_on_node_set};

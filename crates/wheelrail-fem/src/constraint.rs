@@ -255,14 +255,6 @@ impl DofMap {
             .collect()
     }
 
-    /// Whether a global DOF carries a reaction: fixed, or tied with others.
-    pub fn is_constrained(&self, dof: usize, tied_count: &[usize]) -> bool {
-        match self.state[dof] {
-            DofState::Fixed(_) => true,
-            DofState::Free(i) => tied_count[i] > 1,
-        }
-    }
-
     /// How many global DOFs each reduced unknown stands for.
     pub fn members_per_unknown(&self) -> Vec<usize> {
         let mut c = vec![0; self.n_free];

@@ -22,6 +22,7 @@
 //! cube 22³           141,243 (136,620)   AMD        1.32 s      519.6 M  130.7 s  134.5 s  4686 MiB
 //!                                        ND         1.43 s      230.4 M   32.2 s   36.7 s  2521 MiB
 //! 106 × 16 × 16      359,295 (343,296)   ND         3.74 s      570.0 M   69.0 s   78.6 s  6079 MiB
+//! cube 30³           348,843 (340,380)   ND         4.49 s      815.7 M  161.1 s  171.7 s  7954 MiB
 //! ```
 //!
 //! Nested dissection costs ~0.1 s more to order and halves the fill (4× less

@@ -167,3 +167,34 @@ fn a_free_body_is_not_positive_definite() {
     let r = StaticSolver::new(&b.mesh, &c, &Isotropic::default(), SolverOptions::default());
     assert!(matches!(r, Err(FemError::NotPositiveDefinite { .. })), "{r:?}");
 }
+
+#[test]
+fn an_inverted_element_and_a_bad_material_are_named() {
+    let mut b = cube(ElementKind::Hex20);
+    // fold element 3 by swapping two of its opposite corners' positions
+    let el = b.mesh.element(3).to_vec();
+    b.mesh.nodes.swap(el[0], el[6]);
+    let mut c = Constraints::new();
+    for d in 0..3 {
+        c.fix_node_set(&b.mesh, "ZMIN", d, 0.0).unwrap();
+    }
+    match StaticSolver::new(&b.mesh, &c, &Isotropic::default(), SolverOptions::default()) {
+        Err(FemError::NonPositiveJacobian { element, .. }) => assert!(
+            element == 3 || b.mesh.element(element).contains(&el[0]) || b.mesh.element(element).contains(&el[6])
+        ),
+        other => panic!("expected NonPositiveJacobian, got {other:?}"),
+    }
+    let good = cube(ElementKind::Hex8);
+    let bad = Isotropic {
+        youngs_modulus: 1.0,
+        poisson_ratio: 0.5,
+    };
+    let mut c = Constraints::new();
+    for d in 0..3 {
+        c.fix_node_set(&good.mesh, "ZMIN", d, 0.0).unwrap();
+    }
+    assert!(matches!(
+        StaticSolver::new(&good.mesh, &c, &bad, SolverOptions::default()),
+        Err(FemError::InvalidMaterial { poisson_ratio, .. }) if poisson_ratio == 0.5
+    ));
+}
