@@ -7,11 +7,35 @@
 //! x along the rolling direction, y lateral, z the contact normal pointing
 //! from the rail into the wheel (see docs/fem.md).
 //!
-//! * [`mesh`]: hexahedral meshes — the structured block, the wheel (surface
-//!   of revolution) and rail (extrusion) blocks around a contact with the
-//!   thesis' node sets, their potential-contact faces on the exact solver's
-//!   grid, analytic and real-profile bodies;
-//! * [`vtk`]: `.vtu` files of a mesh and its results for ParaView.
+//! # Map
+//!
+//! | module | what |
+//! | --- | --- |
+//! | [`mesh`] | hexahedral meshes: the structured block; the wheel (surface of revolution) and rail (extrusion) blocks around a contact with the thesis' node sets, their potential-contact faces on the exact solver's grid; analytic and real-profile bodies |
+//! | [`element`] | Gauss rules, Hex8/Hex20 shape functions, Jacobian, K_e, strain energy |
+//! | [`material`] | isotropic elasticity, D in Voigt order xx yy zz yz xz xy |
+//! | [`constraint`] | fixed and tied DOFs, the map to the reduced unknowns |
+//! | [`assembly`] | the sparsity pattern once, values per material in parallel |
+//! | [`solve`] | sparse Cholesky (AMD or METIS), static solves, reactions |
+//! | [`stress`] | Gauss-point and nodal stresses, von Mises, principal stresses |
+//! | [`load`] | consistent nodal forces of surface tractions on element faces |
+//! | [`vtk`] | `.vtu` files of a mesh and its results for ParaView |
 
+// Index loops mirror the sums of the formulas (Σₐ, Σᵢⱼ) in this crate.
+#![allow(clippy::needless_range_loop)]
+
+pub mod assembly;
+pub mod constraint;
+pub mod element;
+pub mod error;
+pub mod load;
+pub mod material;
 pub mod mesh;
+pub mod solve;
+pub mod stress;
 pub mod vtk;
+
+pub use constraint::{Constraints, DofMap};
+pub use error::FemError;
+pub use material::Isotropic;
+pub use solve::{Ordering, SolverOptions, SolverStats, StaticSolver};
