@@ -29,6 +29,13 @@
 //! numeric work on the 141k cube), so it is the default where the `metis`
 //! feature (default on) is built; without it, AMD.
 //!
+//! The numeric factorisation ran on one core in effect (user time ≈ wall
+//! time on the 47k cube under `/usr/bin/time`, ~30 GFlop/s): faer's
+//! supernodal LLᵀ passes `Par` to its dense block kernels only, which the
+//! blocks of these meshes rarely make worth splitting. Subtree parallelism
+//! over the nested-dissection tree is the step left if cube-like meshes must
+//! meet the 100 s goal at 360k DOF.
+//!
 //! # References
 //! - T. A. Davis, *Direct Methods for Sparse Linear Systems*, SIAM 2006, ch. 4, 7.
 //! - G. Karypis, V. Kumar, "A fast and high quality multilevel scheme for
