@@ -30,7 +30,7 @@
 //! feature (default on) is built; without it, AMD.
 //!
 //! The numeric factorisation ran on one core in effect (user time ≈ wall
-//! time on the 47k cube under `/usr/bin/time`, ~30 GFlop/s): faer's
+//! time on the 47k cube under `/usr/bin/time`): faer's
 //! supernodal LLᵀ passes `Par` to its dense block kernels only, which the
 //! blocks of these meshes rarely make worth splitting. Subtree parallelism
 //! over the nested-dissection tree is the step left if cube-like meshes must
