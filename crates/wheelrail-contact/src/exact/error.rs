@@ -87,6 +87,19 @@ pub enum ExactError {
         /// the tolerance asked for [-]
         tolerance: f64,
     },
+    /// The outer iteration between the normal and the tangential problem of
+    /// a coupled compliance ([`super::coupled`]) did not settle: the last
+    /// relative change of pressure or traction is still above the tolerance.
+    #[error("coupled normal–tangential iteration not converged after {iterations} iterations: \
+         last relative change {} > tolerance {}", Sig(*.change), Sig(*.tolerance))]
+    CouplingNotConverged {
+        /// outer iterations done
+        iterations: usize,
+        /// max(‖Δp‖∞/‖p‖∞, ‖Δt‖∞/‖t‖∞) of the last iteration [-]
+        change: f64,
+        /// the tolerance asked for [-]
+        tolerance: f64,
+    },
     /// The converged contact area touches the edge of the grid (pressure >
     /// 0 on an edge element): the potential contact area is too small and
     /// the solution is cut off there.

@@ -257,8 +257,8 @@ pub struct Influence {
     grid: Grid,
     body: HalfSpace,
     product: Product,
-    /// direct kernels of Normal, Xx, Xy, Yy (with the FFT only Normal, for
-    /// single columns in the normal solver)
+    /// direct kernels of Normal, Xx, Xy, Yy (kept with the FFT too: single
+    /// columns for the normal solver, local blocks for the preconditioner)
     kernels: [Vec<f64>; 4],
     fft: Option<FftData>,
 }
@@ -293,7 +293,7 @@ impl Influence {
             Product::Direct => false,
             Product::Fft => true,
         };
-        let mut kernels = kernels(grid, body);
+        let kernels = kernels(grid, body);
         if !use_fft {
             return Influence {
                 grid: *grid,
@@ -347,7 +347,7 @@ impl Influence {
             grid: *grid,
             body: *body,
             product,
-            kernels: [std::mem::take(&mut kernels[0]), Vec::new(), Vec::new(), Vec::new()],
+            kernels,
             fft: Some(FftData {
                 fwd_x,
                 inv_x,
@@ -437,6 +437,19 @@ impl Influence {
                 run(&mut s)
             }
         }
+    }
+
+    /// The stored kernel of `component` at offset (di, dj), |di| < nx,
+    /// |dj| < ny: [`Influence::coefficient`] up to rounding, by lookup.
+    pub(crate) fn kernel(&self, component: Component, di: isize, dj: isize) -> f64 {
+        let (nx, ny) = (self.grid.nx as isize, self.grid.ny as isize);
+        let c = match component {
+            Component::Normal => 0,
+            Component::Xx => 1,
+            Component::Xy => 2,
+            Component::Yy => 3,
+        };
+        self.kernels[c][((di + nx - 1) + (2 * nx - 1) * (dj + ny - 1)) as usize]
     }
 
     /// u += d · (column `k` of A_nn): the normal displacement of a pressure

@@ -340,7 +340,7 @@ impl Exact {
     ) -> Result<ExactSolution, ExactError> {
         let prepared = self.prepare(patch)?;
         let tangential = solve_rolling(
-            &prepared.influence,
+            &*prepared.influence,
             &prepared.normal.pressure,
             friction,
             creepage,
@@ -364,7 +364,7 @@ impl Exact {
         };
         let body = HalfSpace::new(g, nu)?;
         let influence = self.cache.influence(&grid, &body);
-        let normal = solve_normal(&influence, &gap, NormalTarget::Load(n), &self.normal)?;
+        let normal = solve_normal(&*influence, &gap, NormalTarget::Load(n), &self.normal)?;
         Ok(Prepared {
             grid,
             influence,
@@ -458,7 +458,7 @@ impl Exact {
         let prepared = self.prepare_cached(&input.patch).map_err(creep_error)?;
         if !self.warm_start {
             let tangential = solve_rolling(
-                &prepared.influence,
+                &*prepared.influence,
                 &prepared.normal.pressure,
                 input.friction,
                 input.creepage,
@@ -470,7 +470,7 @@ impl Exact {
         let key = GridKey::of(&prepared.grid);
         let start = self.cache.warm_start(&key);
         let tangential = solve_rolling_from(
-            &prepared.influence,
+            &*prepared.influence,
             &prepared.normal.pressure,
             input.friction,
             input.creepage,

@@ -4,7 +4,7 @@
 //!
 //! # Problem (Kalker 1990, §5.3)
 //!
-//! With `u_n = A_nn p` ([`Influence::normal`]) the deformed distance is
+//! With `u_n = A_nn p` ([`Compliance::normal`]) the deformed distance is
 //! `e = h − δ + u_n` and
 //!
 //! ```text
@@ -48,7 +48,8 @@
 //! # Limits
 //!
 //! * The normal ↔ tangential coupling is neglected (exact for
-//!   quasi-identical materials, see [`super::influence`]).
+//!   quasi-identical materials, see [`super::influence`]); for a coupled
+//!   operator the outer iteration of [`super::coupled`] adds it to the gap.
 //! * A contact area that reaches the edge of the grid is an error
 //!   ([`ExactError::ContactAtGridEdge`]) unless
 //!   [`NormalOptions::allow_edge_contact`] is set: the potential contact area
@@ -67,8 +68,8 @@
 //! * J.J. Kalker, *Three-Dimensional Elastic Bodies in Rolling Contact*,
 //!   Kluwer 1990, §5.3.
 
+use super::compliance::Compliance;
 use super::error::ExactError;
-use super::influence::Influence;
 
 /// What fixes the normal problem.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -161,7 +162,11 @@ fn dot_on(a: &[f64], b: &[f64], mask: &[f64]) -> f64 {
         .sum()
 }
 
-/// Solve the normal problem on `influence`'s grid for the undeformed gap
+/// Solve the normal problem on the grid of the compliance operator
+/// `influence` (the half-space [`super::Influence`], a
+/// [`super::DenseCompliance`] or any [`Compliance`]; the normal ↔
+/// tangential coupling of a coupled operator is ignored here, see
+/// [`super::coupled`]) for the undeformed gap
 /// `gap` \[m\] (one value per element) and the target load or approach
 /// (method and convergence criterion in the module docs).
 ///
@@ -174,8 +179,8 @@ fn dot_on(a: &[f64], b: &[f64], mask: &[f64]) -> f64 {
 /// * [`ExactError::NotConverged`]: the tolerance was not reached;
 /// * [`ExactError::ContactAtGridEdge`]: pressure on an edge element (unless
 ///   allowed by the options).
-pub fn solve_normal(
-    influence: &Influence,
+pub fn solve_normal<C: Compliance + ?Sized>(
+    influence: &C,
     gap: &[f64],
     target: NormalTarget,
     options: &NormalOptions,
@@ -361,8 +366,8 @@ pub fn solve_normal(
 /// Steps between full products A p when u is updated incrementally.
 const REFRESH: usize = 16;
 
-fn finish(
-    influence: &Influence,
+fn finish<C: Compliance + ?Sized>(
+    influence: &C,
     pressure: Vec<f64>,
     approach: f64,
     iterations: usize,

@@ -24,7 +24,7 @@
 //! In the contact frame the material of both bodies flows through the patch
 //! from the leading edge x = +a toward −x at the rolling speed V. Let
 //! `u(x, y) = u_wheel − u_rail` be the tangential displacement difference
-//! caused by the traction on the wheel (`u = A t`, [`Influence::tangential`]).
+//! caused by the traction on the wheel (`u = A t`, [`Compliance::tangential`]).
 //! A material particle at (x, y) has the slip velocity of the rigid motion,
 //! `V w = V (ξ − φ y, η + φ x)` (docs/conventions.md, Kalker's creepages:
 //! the wheel's material relative to the rail's), plus the rate of change of
@@ -95,15 +95,18 @@
 //! F_k(t) = t_k − P_{g_k}(t_k − ρ s_k(t)) = 0,    P_g(z) = z min(1, g/|z|)      (T5)
 //! ```
 //!
-//! with ρ = 1/L_self \[Pa\] (the mean of the two diagonal self-coefficients of
-//! L), so that `F` is the update of one projected Jacobi step and has the
+//! with ρ = ρ_k = 1/L_self,k \[Pa\] (the mean of the two diagonal
+//! self-coefficients of L at element k, the same for every element of the
+//! translation-invariant half-space), so that `F` is the update of one projected Jacobi step and has the
 //! units of a traction. Newton's method with the generalised Jacobian of
 //! (T5): with `z = t − ρ s`, an element with |z| ≤ g (stick) has the row
 //! `ρ (L dt)_k`, an element with |z| > g (slip) the row
 //! `dt_k − Π_k (dt_k − ρ (L dt)_k)`, `Π_k = (g/|z|)(I − ẑ ẑᵀ)`. The linear
 //! system `J d = −F` is solved matrix-free by restarted GMRES (products of
-//! L by the FFT of [`Influence`]), right-preconditioned by the same
-//! Jacobian with L replaced by its local part: the 2×2 self block and, for
+//! L by the operator, the FFT of [`super::Influence`] for the half-space),
+//! right-preconditioned by the same
+//! Jacobian with L replaced by its local part (blocks asked of the
+//! operator per element pair, [`Compliance::block`]): the 2×2 self block and, for
 //! rolling, the couplings to the upstream elements (i + 1 … i + m, j) of
 //! the same strip, which is a block-triangular march from the leading edge
 //! (a Gauss–Seidel sweep in the rolling direction, as Kalker's and
@@ -113,7 +116,8 @@
 //! Eisenstat & Walker (1996); a backtracking line search on ‖F‖₂ safeguards
 //! each step. **Nested iteration**: Newton starts from the solution on the
 //! grid coarsened by 2 (pressure averaged over 2 × 2 children, tolerance
-//! 1e-4, recursively while both counts are even and ≥ 32), interpolated
+//! 1e-4, recursively while both counts are even and ≥ 32, the coarse
+//! operator from [`Compliance::coarsen`]; skipped when it returns `None`), interpolated
 //! bilinearly from the coarse contact elements; this halves the fine-grid
 //! Newton steps (128 × 128: 6 instead of 17). The coarse start is skipped
 //! silently (Newton then starts from t = 0, slower but with the same
@@ -168,9 +172,9 @@
 //!   and the papers cited there (ConvexGS, SteadyGS), read for the
 //!   discretisation.
 
+use super::compliance::{coarse_grid, Compliance};
 use super::error::ExactError;
 use super::grid::Grid;
-use super::influence::{Component, Influence};
 use crate::creep::Creepage;
 
 /// The smallest accepted [`TangentialOptions::tolerance`]: the residual
@@ -330,8 +334,8 @@ impl TangentialSolution {
 /// fields or creepages, [`ExactError::InvalidOption`] for μ ≤ 0 or bad
 /// options, [`ExactError::ContactAtGridEdge`] for pressure in the leading
 /// column i = nx − 1, [`ExactError::NotConverged`] with the last residual.
-pub fn solve_rolling(
-    influence: &Influence,
+pub fn solve_rolling<C: Compliance + ?Sized>(
+    influence: &C,
     pressure: &[f64],
     friction: f64,
     creepage: Creepage,
@@ -358,8 +362,8 @@ pub struct TractionStart<'a> {
 /// converged solution (beyond the tolerance); if the warm-started Newton
 /// iteration does not converge, the solve is repeated from the usual
 /// (nested) start. A start of the wrong length is ignored.
-pub fn solve_rolling_from(
-    influence: &Influence,
+pub fn solve_rolling_from<C: Compliance + ?Sized>(
+    influence: &C,
     pressure: &[f64],
     friction: f64,
     creepage: Creepage,
@@ -381,12 +385,30 @@ pub fn solve_rolling_from(
     // warm start would be accepted as converged whatever it holds
     let creeping = creepage.xi != 0.0 || creepage.eta != 0.0 || creepage.phi != 0.0;
     if let Some(st) = start.filter(|st| creeping && st.tx.len() == n && st.ty.len() == n) {
-        match solve(influence, pressure, friction, Kind::Rolling, &rigid, options, Some(st)) {
+        match solve(
+            influence,
+            pressure,
+            friction,
+            Kind::Rolling,
+            &rigid,
+            None,
+            options,
+            Some(st),
+        ) {
             Err(ExactError::NotConverged { .. }) => {}
             other => return other,
         }
     }
-    solve(influence, pressure, friction, Kind::Rolling, &rigid, options, None)
+    solve(
+        influence,
+        pressure,
+        friction,
+        Kind::Rolling,
+        &rigid,
+        None,
+        options,
+        None,
+    )
 }
 
 /// The three scalars of a creepage or a rigid shift are finite
@@ -407,8 +429,8 @@ fn all_finite(values: [f64; 3]) -> Result<(), ExactError> {
 ///
 /// # Errors
 /// As [`solve_rolling`], except that contact may touch the grid edge.
-pub fn solve_shift(
-    influence: &Influence,
+pub fn solve_shift<C: Compliance + ?Sized>(
+    influence: &C,
     pressure: &[f64],
     friction: f64,
     shift: RigidShift,
@@ -416,15 +438,104 @@ pub fn solve_shift(
 ) -> Result<TangentialSolution, ExactError> {
     all_finite([shift.sx, shift.sy, shift.rotation])?;
     let rigid = |x: f64, y: f64| (shift.sx - shift.rotation * y, shift.sy + shift.rotation * x);
-    solve(influence, pressure, friction, Kind::Shift, &rigid, options, None)
+    solve(influence, pressure, friction, Kind::Shift, &rigid, None, options, None)
 }
 
-fn solve(
-    influence: &Influence,
+/// An extra tangential displacement difference \[m\] per grid element,
+/// (u_x, u_y), that does not depend on the traction (the coupling
+/// displacement `A_tn p` of [`super::coupled`]): it adds to `u` in the slip
+/// (T3 or T4).
+pub(crate) type ExtraDisplacement<'a> = Option<(&'a [f64], &'a [f64])>;
+
+/// [`solve_rolling_from`] and [`solve_shift`] with an extra displacement
+/// (for the coupled outer iteration).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn solve_kind<C: Compliance + ?Sized>(
+    influence: &C,
+    pressure: &[f64],
+    friction: f64,
+    problem: TangentialProblem,
+    extra: ExtraDisplacement,
+    options: &TangentialOptions,
+    start: Option<TractionStart>,
+) -> Result<TangentialSolution, ExactError> {
+    match problem {
+        TangentialProblem::Rolling(creepage) => {
+            all_finite([creepage.xi, creepage.eta, creepage.phi])?;
+            options.validate()?;
+            let x_offset = options.spin_offset * influence.grid().dx;
+            let rigid = |x: f64, y: f64| {
+                (
+                    creepage.xi - creepage.phi * y,
+                    creepage.eta + creepage.phi * (x + x_offset),
+                )
+            };
+            if let Some(st) = start {
+                match solve(
+                    influence,
+                    pressure,
+                    friction,
+                    Kind::Rolling,
+                    &rigid,
+                    extra,
+                    options,
+                    Some(st),
+                ) {
+                    Err(ExactError::NotConverged { .. }) => {}
+                    other => return other,
+                }
+            }
+            solve(
+                influence,
+                pressure,
+                friction,
+                Kind::Rolling,
+                &rigid,
+                extra,
+                options,
+                None,
+            )
+        }
+        TangentialProblem::Shift(shift) => {
+            all_finite([shift.sx, shift.sy, shift.rotation])?;
+            let rigid = |x: f64, y: f64| (shift.sx - shift.rotation * y, shift.sy + shift.rotation * x);
+            if let Some(st) = start {
+                match solve(
+                    influence,
+                    pressure,
+                    friction,
+                    Kind::Shift,
+                    &rigid,
+                    extra,
+                    options,
+                    Some(st),
+                ) {
+                    Err(ExactError::NotConverged { .. }) => {}
+                    other => return other,
+                }
+            }
+            solve(influence, pressure, friction, Kind::Shift, &rigid, extra, options, None)
+        }
+    }
+}
+
+/// Which tangential problem, with its data (for [`super::coupled`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TangentialProblem {
+    /// steady rolling with these creepages ([`solve_rolling`])
+    Rolling(Creepage),
+    /// transient shift from rest ([`solve_shift`])
+    Shift(RigidShift),
+}
+
+#[allow(clippy::too_many_arguments)]
+fn solve<C: Compliance + ?Sized>(
+    influence: &C,
     pressure: &[f64],
     friction: f64,
     kind: Kind,
     rigid: &dyn Fn(f64, f64) -> (f64, f64),
+    extra: ExtraDisplacement,
     options: &TangentialOptions,
     start: Option<TractionStart>,
 ) -> Result<TangentialSolution, ExactError> {
@@ -461,14 +572,22 @@ fn solve(
             });
         }
     }
-    let mut solver = Solver::new(influence, pressure, friction, kind, grid, rigid, options);
+    if let Some((ex, ey)) = extra {
+        if ex.len() != n || ey.len() != n {
+            return Err(ExactError::LengthMismatch {
+                expected: n,
+                got: if ex.len() != n { ex.len() } else { ey.len() },
+            });
+        }
+    }
+    let mut solver = Solver::new(influence, pressure, friction, kind, grid, rigid, extra, options);
     // the start: given (warm), or the coarse grid's solution (nested), or zero;
     // `run` projects it onto the bound
     let coarse;
     let initial = match start {
         Some(st) => Some((st.tx, st.ty)),
         None => {
-            coarse = coarse_start(influence, pressure, friction, kind, rigid, options);
+            coarse = coarse_start(influence, pressure, friction, kind, rigid, extra, options);
             coarse.as_ref().map(|c| (c.0.as_slice(), c.1.as_slice()))
         }
     };
@@ -481,8 +600,10 @@ fn solve(
     // traction scale of the criterion: the bound μ p_max, or the traction
     // ρ |w| of one Jacobi step from rest when the creepage is so small that
     // the traction stays far below the bound (module docs)
-    let w_max = solver.w.iter().fold(0.0_f64, |m, &v| m.max(v.abs()));
-    let scale = (friction * p_max).min(solver.rho * w_max);
+    let rho_w_max = (0..solver.elems.len()).fold(0.0_f64, |m, c| {
+        m.max(solver.rho[c] * solver.w[2 * c].abs().max(solver.w[2 * c + 1].abs()))
+    });
+    let scale = (friction * p_max).min(rho_w_max);
     // the problem is positively homogeneous of degree 1 in (t, w, g): solve
     // it for t/τ_scale, so that no square of a residual under- or overflows
     // (creepage 1e-300 and 1e+300 alike)
@@ -496,53 +617,66 @@ fn solve(
         solver.rescale(pre);
         solver.rescale(1.0 / (sigma * pre));
     }
+    if !(scale > 0.0) {
+        // no rigid slip at all: the solution is t = 0, whatever the start held
+        solver.t.iter_mut().for_each(|v| *v = 0.0);
+    }
     let (iterations, linear_iterations, residual) = solver.run(options, if scale > 0.0 { 1.0 } else { 0.0 })?;
     Ok(solver.into_solution(iterations, linear_iterations, residual, sigma))
 }
 
-/// The traction of the problem on the grid coarsened by 2 (pressure
-/// averaged over the 2 × 2 children), injected into the fine grid; `None`
-/// if the grid cannot be coarsened or the coarse problem fails.
-fn coarse_start(
-    influence: &Influence,
+/// The traction of the problem on the grid coarsened by 2 (pressure and
+/// extra displacement averaged over the 2 × 2 children, the operator's
+/// [`Compliance::coarsen`]), injected into the fine grid; `None` if the
+/// grid or the operator cannot be coarsened or the coarse problem fails.
+fn coarse_start<C: Compliance + ?Sized>(
+    influence: &C,
     pressure: &[f64],
     friction: f64,
     kind: Kind,
     rigid: &dyn Fn(f64, f64) -> (f64, f64),
+    extra: ExtraDisplacement,
     options: &TangentialOptions,
 ) -> Option<(Vec<f64>, Vec<f64>)> {
     let g = influence.grid();
     let (nx, ny) = (g.nx, g.ny);
-    if !options.nested || !nx.is_multiple_of(2) || !ny.is_multiple_of(2) || nx < 32 || ny < 32 {
+    if !options.nested || nx < 32 || ny < 32 {
         return None;
     }
-    let (cx, cy) = (nx / 2, ny / 2);
-    let coarse = Grid::new(
-        cx,
-        cy,
-        g.x_min,
-        g.x_min + nx as f64 * g.dx,
-        g.y_min,
-        g.y_min + ny as f64 * g.dy,
-    )
-    .ok()?;
-    let mut p = vec![0.0; coarse.len()];
-    for jj in 0..cy {
-        for ii in 0..cx {
-            let (i, j) = (2 * ii, 2 * jj);
-            p[coarse.index(ii, jj)] = 0.25
-                * (pressure[g.index(i, j)]
-                    + pressure[g.index(i + 1, j)]
-                    + pressure[g.index(i, j + 1)]
-                    + pressure[g.index(i + 1, j + 1)]);
+    let coarse = coarse_grid(g)?;
+    let (cx, cy) = (coarse.nx, coarse.ny);
+    let average = |f: &[f64]| -> Vec<f64> {
+        let mut c = vec![0.0; coarse.len()];
+        for jj in 0..cy {
+            for ii in 0..cx {
+                let (i, j) = (2 * ii, 2 * jj);
+                c[coarse.index(ii, jj)] =
+                    0.25 * (f[g.index(i, j)] + f[g.index(i + 1, j)] + f[g.index(i, j + 1)] + f[g.index(i + 1, j + 1)]);
+            }
         }
+        c
+    };
+    let p = average(pressure);
+    let coarse_extra = extra.map(|(ex, ey)| (average(ex), average(ey)));
+    let coarse_influence = influence.coarsen()?;
+    if *coarse_influence.grid() != coarse {
+        return None;
     }
-    let coarse_influence = Influence::new(&coarse, influence.body());
     let coarse_options = TangentialOptions {
         tolerance: options.tolerance.max(1e-4),
         ..*options
     };
-    let sol = solve(&coarse_influence, &p, friction, kind, rigid, &coarse_options, None).ok()?;
+    let sol = solve(
+        &*coarse_influence,
+        &p,
+        friction,
+        kind,
+        rigid,
+        coarse_extra.as_ref().map(|(x, y)| (x.as_slice(), y.as_slice())),
+        &coarse_options,
+        None,
+    )
+    .ok()?;
     // bilinear interpolation between the coarse centres, from coarse
     // contact elements only (weights renormalised), so that the start is
     // smooth where the traction is
@@ -600,8 +734,8 @@ struct JacRow {
 
 /// The solver's workspace; compact vectors hold (tx, ty) of the contact
 /// elements interleaved.
-struct Solver<'a> {
-    influence: &'a Influence,
+struct Solver<'a, C: Compliance + ?Sized> {
+    influence: &'a C,
     kind: Kind,
     grid: Grid,
     /// flat grid index of each contact element
@@ -612,9 +746,12 @@ struct Solver<'a> {
     bound: Vec<f64>,
     /// rigid slip per contact element (compact, interleaved)
     w: Vec<f64>,
-    /// ρ = 1/L_self \[Pa per unit slip\]
-    rho: f64,
-    /// local blocks of L: m = 0 self, m ≥ 1 upstream (i + m, j); [xx, xy, yx, yy]
+    /// ρ_c = 1/L_self of each contact element \[Pa per unit slip\]
+    rho: Vec<f64>,
+    /// upstream elements in the preconditioner
+    band: usize,
+    /// local blocks of L per contact element c, at `c (band + 1) + m`:
+    /// m = 0 self, m ≥ 1 upstream (i + m, j); [xx, xy, yx, yy]
     blocks: Vec<[f64; 4]>,
     jac: Vec<JacRow>,
     // full-grid scratch
@@ -629,14 +766,16 @@ struct Solver<'a> {
     products: usize,
 }
 
-impl<'a> Solver<'a> {
+impl<'a, C: Compliance + ?Sized> Solver<'a, C> {
+    #[allow(clippy::too_many_arguments)]
     fn new(
-        influence: &'a Influence,
+        influence: &'a C,
         pressure: &[f64],
         friction: f64,
         kind: Kind,
         grid: &Grid,
         rigid: &dyn Fn(f64, f64) -> (f64, f64),
+        extra: ExtraDisplacement,
         options: &TangentialOptions,
     ) -> Self {
         let n = grid.len();
@@ -651,7 +790,21 @@ impl<'a> Solver<'a> {
                     pos[k] = elems.len();
                     elems.push(k);
                     bound.push(friction * pressure[k]);
-                    let (wx, wy) = rigid(grid.x(i), grid.y(j));
+                    let (mut wx, mut wy) = rigid(grid.x(i), grid.y(j));
+                    if let Some((ex, ey)) = extra {
+                        // the extra displacement's part of s = w + L t (T3, T4)
+                        match kind {
+                            Kind::Rolling if i + 1 < grid.nx => {
+                                wx += (ex[k] - ex[k + 1]) / grid.dx;
+                                wy += (ey[k] - ey[k + 1]) / grid.dx;
+                            }
+                            Kind::Rolling => {}
+                            Kind::Shift => {
+                                wx += ex[k];
+                                wy += ey[k];
+                            }
+                        }
+                    }
                     w.push(wx);
                     w.push(wy);
                 }
@@ -661,19 +814,37 @@ impl<'a> Solver<'a> {
             Kind::Rolling => options.band.min(grid.nx),
             Kind::Shift => 0,
         };
-        let a = |c, di: isize| influence.coefficient(c, di, 0);
-        let blocks: Vec<[f64; 4]> = (0..=band as isize)
-            .map(|m| {
-                let block = |c| match kind {
-                    // D(−m, 0) = (A(−m, 0) − A(−m + 1, 0))/dx
-                    Kind::Rolling => (a(c, -m) - a(c, -m + 1)) / grid.dx,
-                    Kind::Shift => a(c, -m),
+        // the local blocks of L, asked of the operator per element pair:
+        // rolling D(k, l) = (A(k, l) − A(k + 1, l))/dx (T3), shift A(k, l)
+        let tt = |k: usize, l: usize| {
+            let b = influence.block(k, l);
+            [b[1][1], b[1][2], b[2][1], b[2][2]]
+        };
+        let mut blocks = Vec::with_capacity(elems.len() * (band + 1));
+        let mut rho = Vec::with_capacity(elems.len());
+        for &k in &elems {
+            let i = k % grid.nx;
+            for m in 0..=band {
+                let l = k + m;
+                let block = match kind {
+                    Kind::Rolling if i + m < grid.nx && i + 1 < grid.nx => {
+                        let (a, b) = (tt(k, l), tt(k + 1, l));
+                        let r = 1.0 / grid.dx;
+                        [
+                            (a[0] - b[0]) * r,
+                            (a[1] - b[1]) * r,
+                            (a[2] - b[2]) * r,
+                            (a[3] - b[3]) * r,
+                        ]
+                    }
+                    Kind::Rolling => [0.0; 4],
+                    Kind::Shift => tt(k, l),
                 };
-                let xy = block(Component::Xy);
-                [block(Component::Xx), xy, xy, block(Component::Yy)]
-            })
-            .collect();
-        let self_l = 0.5 * (blocks[0][0] + blocks[0][3]);
+                blocks.push(block);
+            }
+            let b0 = blocks[blocks.len() - band - 1];
+            rho.push(1.0 / (0.5 * (b0[0] + b0[3])));
+        }
         let nc = elems.len();
         Solver {
             influence,
@@ -683,7 +854,8 @@ impl<'a> Solver<'a> {
             pos,
             bound,
             w,
-            rho: 1.0 / self_l,
+            rho,
+            band,
             blocks,
             jac: vec![JacRow::default(); nc],
             ftx: vec![0.0; n],
@@ -740,7 +912,8 @@ impl<'a> Solver<'a> {
             s[2 * c] = sx;
             s[2 * c + 1] = sy;
             let (tx, ty) = (t[2 * c], t[2 * c + 1]);
-            let (zx, zy) = (tx - self.rho * sx, ty - self.rho * sy);
+            let rho = self.rho[c];
+            let (zx, zy) = (tx - rho * sx, ty - rho * sy);
             let (px, py) = project(zx, zy, self.bound[c]);
             let (fx, fy) = (tx - px, ty - py);
             f[2 * c] = fx;
@@ -756,8 +929,8 @@ impl<'a> Solver<'a> {
     fn update_jacobian(&mut self) {
         for c in 0..self.elems.len() {
             let (zx, zy) = (
-                self.t[2 * c] - self.rho * self.s[2 * c],
-                self.t[2 * c + 1] - self.rho * self.s[2 * c + 1],
+                self.t[2 * c] - self.rho[c] * self.s[2 * c],
+                self.t[2 * c + 1] - self.rho[c] * self.s[2 * c + 1],
             );
             let g = self.bound[c];
             let nz = zx.hypot(zy);
@@ -891,7 +1064,7 @@ impl<'a> Solver<'a> {
         for (c, &k) in self.elems.iter().enumerate() {
             let (tx, ty) = (self.t[2 * c], self.t[2 * c + 1]);
             let (sx, sy) = (self.s[2 * c], self.s[2 * c + 1]);
-            let z = (tx - self.rho * sx).hypot(ty - self.rho * sy);
+            let z = (tx - self.rho[c] * sx).hypot(ty - self.rho[c] * sy);
             sol.state[k] = if z <= self.bound[c] {
                 ElementState::Stick
             } else {
@@ -934,11 +1107,11 @@ trait LinearSystem {
     fn precondition(&mut self, x: &[f64], y: &mut [f64]);
 }
 
-impl LinearSystem for Solver<'_> {
+impl<C: Compliance + ?Sized> LinearSystem for Solver<'_, C> {
     fn apply(&mut self, x: &[f64], y: &mut [f64]) {
         self.apply_l(x, y);
-        let rho = self.rho;
         for (c, row) in self.jac.iter().enumerate() {
+            let rho = self.rho[c];
             let (vx, vy) = (y[2 * c], y[2 * c + 1]);
             if row.stick {
                 y[2 * c] = rho * vx;
@@ -955,21 +1128,22 @@ impl LinearSystem for Solver<'_> {
 
     fn precondition(&mut self, x: &[f64], y: &mut [f64]) {
         let (nx, ny) = (self.grid.nx, self.grid.ny);
-        let rho = self.rho;
-        let band = self.blocks.len() - 1;
-        let b0 = self.blocks[0];
+        let band = self.band;
         for j in 0..ny {
             for i in (0..nx).rev() {
                 let c = self.pos[i + nx * j];
                 if c == usize::MAX {
                     continue;
                 }
+                let rho = self.rho[c];
+                let blocks = &self.blocks[c * (band + 1)..][..band + 1];
+                let b0 = blocks[0];
                 // q = Σ_m B_m y_(i+m, j), upstream elements already solved
                 let (mut qx, mut qy) = (0.0, 0.0);
                 for m in 1..=band.min(nx - 1 - i) {
                     let cu = self.pos[i + m + nx * j];
                     if cu != usize::MAX {
-                        let bm = self.blocks[m];
+                        let bm = blocks[m];
                         let (ux, uy) = (y[2 * cu], y[2 * cu + 1]);
                         qx += bm[0] * ux + bm[1] * uy;
                         qy += bm[2] * ux + bm[3] * uy;
@@ -1146,7 +1320,7 @@ fn norm2(a: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::exact::influence::HalfSpace;
+    use crate::exact::influence::{HalfSpace, Influence};
 
     /// stagnation_ends_the_solve — the D4 failure mode.
     ///
@@ -1170,7 +1344,7 @@ mod tests {
             .collect();
         let options = TangentialOptions::default();
         let rigid = |_x: f64, y: f64| (1e-3 - 0.5 * y, 0.0);
-        let mut solver = Solver::new(&influence, &pressure, 0.3, Kind::Rolling, &grid, &rigid, &options);
+        let mut solver = Solver::new(&influence, &pressure, 0.3, Kind::Rolling, &grid, &rigid, None, &options);
         match solver.run(&options, 1e-30) {
             Err(ExactError::NotConverged {
                 iterations, residual, ..
