@@ -80,8 +80,9 @@ impl Default for CoupledOptions {
 }
 
 impl CoupledOptions {
-    /// Checks a positive finite tolerance and at least one iteration
-    /// ([`ExactError::InvalidOption`]).
+    /// Checks a positive finite tolerance and at least two iterations (the
+    /// first has no predecessor to measure a change against;
+    /// [`ExactError::InvalidOption`]).
     pub fn validate(&self) -> Result<(), ExactError> {
         if !(self.tolerance > 0.0 && self.tolerance.is_finite()) {
             return Err(ExactError::InvalidOption {
@@ -90,11 +91,11 @@ impl CoupledOptions {
                 expected: "positive and finite",
             });
         }
-        if self.max_iterations == 0 {
+        if self.max_iterations < 2 {
             return Err(ExactError::InvalidOption {
                 name: "coupled.max_iterations",
-                value: 0.0,
-                expected: "≥ 1",
+                value: self.max_iterations as f64,
+                expected: "≥ 2",
             });
         }
         Ok(())
