@@ -61,6 +61,14 @@ pub enum FemError {
         /// the column of the permuted reduced matrix whose pivot failed
         pivot: usize,
     },
+    /// Contact tractions given for another number of cells than the grid's
+    #[error("contact tractions for {got} cells given, the contact grid has {cells}")]
+    TractionLength {
+        /// cells of the contact grid
+        cells: usize,
+        /// entries given
+        got: usize,
+    },
     /// A right-hand side of the wrong length.
     #[error("right-hand side has {got} rows, the mesh has {n_dof} DOFs")]
     RhsLength {

@@ -18,6 +18,9 @@
 //! | [`assembly`] | the sparsity pattern once, values per material in parallel |
 //! | [`solve`] | sparse Cholesky (AMD or METIS), static solves, reactions |
 //! | [`stress`] | Gauss-point and nodal stresses, von Mises, principal stresses |
+//! | [`condense`] | the bodies' flexibility on the contact grid: the FE compliance of the exact solver |
+//! | [`model`] | the FE contact model: both bodies meshed, factorised and condensed (by translation along x) into the exact solver's compliance; recovery of the fields |
+//! | [`statics`] | the thesis' supports, factorised bodies, displacements, stresses and reactions from the contact tractions |
 //! | [`load`] | consistent nodal forces of surface tractions on element faces |
 //! | [`vtk`] | `.vtu` files of a mesh and its results for ParaView |
 
@@ -25,13 +28,16 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod assembly;
+pub mod condense;
 pub mod constraint;
 pub mod element;
 pub mod error;
 pub mod load;
 pub mod material;
 pub mod mesh;
+pub mod model;
 pub mod solve;
+pub mod statics;
 pub mod stress;
 pub mod vtk;
 
