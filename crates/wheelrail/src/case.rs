@@ -41,6 +41,8 @@ pub struct RawCase {
     pub curving: Option<crate::commands::curve::RawCurving>,
     /// `[table]`: a creep-force table to build (`wheelrail table build`)
     pub table: Option<crate::commands::table::RawTable>,
+    /// `[fem]`: the finite-element meshes of `wheelrail fem`
+    pub fem: Option<crate::commands::fem::RawFem>,
 }
 
 /// `[patch]`: an elliptic contact patch by its semi-axes and load (instead of `[hertz]`).

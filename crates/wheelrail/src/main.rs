@@ -99,6 +99,13 @@ enum Command {
         #[command(flatten)]
         common: CommonArgs,
     },
+    /// Static contact of a finite-element wheel and rail (the thesis' ch. 4): both bodies meshed around the contact of a [contact] case, condensed onto its grid and solved by the exact contact solver, beside the half-space solution; VTK files for ParaView.
+    Fem {
+        /// TOML case file (see docs/case-files.md)
+        case: PathBuf,
+        #[command(flatten)]
+        common: CommonArgs,
+    },
     /// Rigid wheelset/track contact geometry table (the thesis' WHRAIL).
     Geometry {
         /// TOML case file (see docs/case-files.md)
@@ -182,6 +189,7 @@ fn main() -> ExitCode {
         Command::Contact { case, common } => commands::contact::run(&case, &common),
         Command::Curve { case, common } => commands::curve::run(&case, &common),
         Command::Geometry { case, common } => commands::geometry::run(&case, &common),
+        Command::Fem { case, common } => commands::fem::run(&case, &common),
         Command::Profile {
             file,
             smoothing,

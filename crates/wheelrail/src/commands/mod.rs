@@ -3,6 +3,7 @@
 pub mod contact;
 pub mod creep;
 pub mod curve;
+pub mod fem;
 pub mod geometry;
 pub mod hertz;
 pub mod profile;
