@@ -80,10 +80,18 @@ pub struct FemCase {
 
 fn choice<T: Copy>(file: &CaseFile, key: &str, value: &str, options: &[(&str, T)]) -> Result<T> {
     let v = value.trim().to_ascii_lowercase();
-    options.iter().find(|(name, _)| *name == v).map(|(_, t)| *t).ok_or_else(|| {
-        let names: Vec<String> = options.iter().map(|(n, _)| format!("\"{n}\"")).collect();
-        anyhow!("{}: \"{value}\" is not one of {}", file.at("fem", key), names.join(", "))
-    })
+    options
+        .iter()
+        .find(|(name, _)| *name == v)
+        .map(|(_, t)| *t)
+        .ok_or_else(|| {
+            let names: Vec<String> = options.iter().map(|(n, _)| format!("\"{n}\"")).collect();
+            anyhow!(
+                "{}: \"{value}\" is not one of {}",
+                file.at("fem", key),
+                names.join(", ")
+            )
+        })
 }
 
 /// Reads and validates a `fem` case.
@@ -116,7 +124,11 @@ pub fn load_case(file: &CaseFile) -> Result<FemCase> {
                 (Some(q), None) => Ok(Size::Metres(file.positive("fem", key_len, q, Dimension::Length)?)),
                 (None, Some(m)) => {
                     if !(m.is_finite() && m > 0.0) {
-                        bail!("{}: a positive multiple is expected, got {}", file.at("fem", key_mult), Sig(m));
+                        bail!(
+                            "{}: a positive multiple is expected, got {}",
+                            file.at("fem", key_mult),
+                            Sig(m)
+                        );
                     }
                     Ok(Size::TimesSemiAxis(m))
                 }
@@ -137,7 +149,13 @@ pub fn load_case(file: &CaseFile) -> Result<FemCase> {
             r.half_width_in_b,
             mesh.half_width,
         )?;
-        mesh.depth = size("depth", &r.depth, "depth_in_semi_axes", r.depth_in_semi_axes, mesh.depth)?;
+        mesh.depth = size(
+            "depth",
+            &r.depth,
+            "depth_in_semi_axes",
+            r.depth_in_semi_axes,
+            mesh.depth,
+        )?;
         if let Some(g) = r.growth {
             mesh.growth = g;
         }
@@ -145,7 +163,12 @@ pub fn load_case(file: &CaseFile) -> Result<FemCase> {
             mesh.faces_per_cell = f;
         }
         if let Some(e) = &r.element {
-            mesh.kind = choice(file, "element", e, &[("hex20", ElementKind::Hex20), ("hex8", ElementKind::Hex8)])?;
+            mesh.kind = choice(
+                file,
+                "element",
+                e,
+                &[("hex20", ElementKind::Hex20), ("hex8", ElementKind::Hex8)],
+            )?;
         }
     }
     let condensation = match raw.and_then(|r| r.condensation.as_deref()) {
@@ -153,7 +176,10 @@ pub fn load_case(file: &CaseFile) -> Result<FemCase> {
             file,
             "condensation",
             v,
-            &[("translated", Condensation::Translated), ("direct", Condensation::Direct)],
+            &[
+                ("translated", Condensation::Translated),
+                ("direct", Condensation::Direct),
+            ],
         )?,
         None => Condensation::Translated,
     };
@@ -162,7 +188,10 @@ pub fn load_case(file: &CaseFile) -> Result<FemCase> {
             file,
             "ordering",
             v,
-            &[("nested_dissection", Ordering::NestedDissection), ("amd", Ordering::Amd)],
+            &[
+                ("nested_dissection", Ordering::NestedDissection),
+                ("amd", Ordering::Amd),
+            ],
         )?,
         None => Ordering::default(),
     };
@@ -193,16 +222,15 @@ pub struct FemRun {
 }
 
 fn materials(case: &ContactCase) -> (Isotropic, Isotropic) {
-    (Isotropic::from(case.materials.body1), Isotropic::from(case.materials.body2))
+    (
+        Isotropic::from(case.materials.body1),
+        Isotropic::from(case.materials.body2),
+    )
 }
 
 /// The crossed bodies of a `hertz` gap from the `[hertz]` radii.
 fn hertz_bodies(file: &CaseFile) -> Result<CrossedBodies> {
-    let h = file
-        .raw
-        .hertz
-        .as_ref()
-        .context("the hertz gap needs [hertz]")?;
+    let h = file.raw.hertz.as_ref().context("the hertz gap needs [hertz]")?;
     let (Some(b1), Some(b2)) = (&h.body1, &h.body2) else {
         bail!(
             "{}: the FE bodies are meshed from radii: give body1 and body2 (radius_rolling, radius_lateral), not curvature_a/curvature_b",
@@ -295,9 +323,11 @@ pub fn solve(file: &CaseFile, case: &FemCase, progress: &mut dyn FnMut(&str, usi
         }
         GapKind::Profiles { shift, side, .. } => {
             let g = geometry::load_case(file)?;
-            let contact_solver = ContactSolver::new(&g.wheelset, &g.track, g.search.clone())
-                .context("setting up the contact search")?;
-            let row = contact_solver.solve(*shift).with_context(|| file.at("contact.profiles", "shift"))?;
+            let contact_solver =
+                ContactSolver::new(&g.wheelset, &g.track, g.search.clone()).context("setting up the contact search")?;
+            let row = contact_solver
+                .solve(*shift)
+                .with_context(|| file.at("contact.profiles", "shift"))?;
             let raw = file.raw.contact.as_ref().and_then(|c| c.profiles.as_ref());
             let mut gap_options = GapOptions::default();
             if let Some(p) = raw {
@@ -334,8 +364,13 @@ pub fn solve(file: &CaseFile, case: &FemCase, progress: &mut dyn FnMut(&str, usi
         allow_edge_contact: true,
         ..case.contact.normal_options
     };
-    let normal = solve_normal(&fe.compliance, &np.gap, NormalTarget::Load(np.normal.load), &normal_options)
-        .map_err(|e| anyhow!("{}: the normal problem on the FE compliance: {e}", file.path.display()))?;
+    let normal = solve_normal(
+        &fe.compliance,
+        &np.gap,
+        NormalTarget::Load(np.normal.load),
+        &normal_options,
+    )
+    .map_err(|e| anyhow!("{}: the normal problem on the FE compliance: {e}", file.path.display()))?;
     let contact_seconds = t.elapsed().as_secs_f64();
     progress("recovering displacements and stresses", 0, 1);
     let t = Instant::now();
@@ -582,8 +617,16 @@ pub fn axes_svg(case: &FemCase, run: &FemRun, title: &str) -> Result<String> {
     let j0 = nearest(g.ny, |j| g.y(j));
     let i0 = nearest(g.nx, |i| g.x(i));
     let mpa = 1e-6;
-    let along_x = |p: &[f64]| (0..g.nx).map(|i| (g.x(i) * 1e3, p[g.index(i, j0)] * mpa)).collect::<Vec<_>>();
-    let along_y = |p: &[f64]| (0..g.ny).map(|j| (g.y(j) * 1e3, p[g.index(i0, j)] * mpa)).collect::<Vec<_>>();
+    let along_x = |p: &[f64]| {
+        (0..g.nx)
+            .map(|i| (g.x(i) * 1e3, p[g.index(i, j0)] * mpa))
+            .collect::<Vec<_>>()
+    };
+    let along_y = |p: &[f64]| {
+        (0..g.ny)
+            .map(|j| (g.y(j) * 1e3, p[g.index(i0, j)] * mpa))
+            .collect::<Vec<_>>()
+    };
     let hertz_curve = |along_x_axis: bool| -> Option<Vec<(f64, f64)>> {
         let GapKind::Hertz { solution: h, .. } = &case.contact.gap else {
             return None;
@@ -594,7 +637,12 @@ pub fn axes_svg(case: &FemCase, run: &FemRun, title: &str) -> Result<String> {
             (h.b, h.a, g.x(i0))
         };
         let lo = if along_x_axis { g.x_min } else { g.y_min };
-        let hi = lo + if along_x_axis { g.nx as f64 * g.dx } else { g.ny as f64 * g.dy };
+        let hi = lo
+            + if along_x_axis {
+                g.nx as f64 * g.dx
+            } else {
+                g.ny as f64 * g.dy
+            };
         let n = 401;
         Some(
             (0..n)
@@ -644,7 +692,13 @@ pub fn outputs(case: &FemCase, run: &FemRun) -> Result<Outputs> {
     for j in 0..g.ny {
         for i in 0..g.nx {
             let k = g.index(i, j);
-            rows.push(vec![g.x(i), g.y(j), np.gap[k], run.normal.pressure[k], np.normal.pressure[k]]);
+            rows.push(vec![
+                g.x(i),
+                g.y(j),
+                np.gap[k],
+                run.normal.pressure[k],
+                np.normal.pressure[k],
+            ]);
         }
     }
     files.add(
@@ -662,7 +716,12 @@ pub fn outputs(case: &FemCase, run: &FemRun) -> Result<Outputs> {
     fe_patch.normal = run.normal.clone();
     files.add(
         "pressure_fe.svg",
-        contact::pressure_svg(&fe_patch, None, "Contact pressure on the finite-element compliance", None)?,
+        contact::pressure_svg(
+            &fe_patch,
+            None,
+            "Contact pressure on the finite-element compliance",
+            None,
+        )?,
     );
     Ok(files)
 }

@@ -10,6 +10,7 @@ pub mod profile;
 pub mod reproduce;
 pub mod reproduce_curving;
 pub mod reproduce_exact;
+pub mod reproduce_fem;
 pub mod reproduce_patches;
 pub mod reproduce_table;
 pub mod table;

@@ -39,6 +39,8 @@ struct ReproduceOut<'a> {
     curving_patches: &'a crate::commands::reproduce_patches::PatchRuns,
     /// the creep table against the exact theory, and curving with it
     creep_table: TableOut<'a>,
+    /// Examples #1 and #2 by finite elements
+    finite_elements: [crate::commands::fem::FemOut; 2],
 }
 
 /// The creep-table section's numbers: each sweep's abscissa and, per
@@ -116,7 +118,7 @@ struct GeometrySummary {
 
 pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     let dir = out.unwrap_or_else(|| PathBuf::from("out/report"));
-    let steps = 7;
+    let steps = 8;
     let bar = ProgressBar::new(steps)
         .with_style(ProgressStyle::with_template("{spinner} [{pos}/{len}] {msg}").expect("static template"));
 
@@ -152,6 +154,10 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
         crate::commands::reproduce_table::compute(&f7_case).context("the creep table against the exact theory")?;
     bar.inc(1);
 
+    bar.set_message("Examples #1 and #2 by finite elements");
+    let fem_results = crate::commands::reproduce_fem::compute().context("Examples #1 and #2 by finite elements")?;
+    bar.inc(1);
+
     bar.set_message("writing the report");
     let mut files = Outputs::default();
     let mut report = Report::default();
@@ -164,6 +170,8 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     )?;
     let f7_rows = figure7_section(&f7_case, &f7, exact.table1_reference(), &mut report, &mut files)?;
     let exact_out = crate::commands::reproduce_exact::sections(&exact, &f7_case, &f7, &mut report, &mut files)?;
+    crate::commands::reproduce_fem::section(&fem_results, &mut report, &mut files)
+        .context("Examples #1 and #2 by finite elements")?;
     let curving =
         crate::commands::reproduce_curving::section(&mut report, &mut files).context("section 5.4, steady curving")?;
     crate::commands::reproduce_patches::section(&patch_runs, &mut report, &mut files)
@@ -199,6 +207,7 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
             curving,
             curving_patches: &patch_runs,
             creep_table: table_out(&table_results),
+            finite_elements: crate::commands::reproduce_fem::summaries(&fem_results),
         };
         say(serde_json::to_string_pretty(&o)?);
     } else {
@@ -505,7 +514,7 @@ fn figure7_section(
 fn later_section(report: &mut Report) {
     report.heading("Not yet reproduced");
     report.list(&[
-        "Example #3 (rolling contact, Figures 23–24, Table 1): needs a finite-element model, which wheelrail does not have yet; Kalker's exact theory gives its reference values (section \"The creep-force models against Kalker's exact theory\" above). The thesis' own finite-element results of Examples #1 and #2 (Figures 19, 21) and CONWHEEL's Example #2 solution are not available as numbers, so those figures show our exact theory against Hertz only.".into(),
+        "Example #3 (rolling contact with creepage, Figures 23–24, Table 1): needs finite-element rolling contact, which wheelrail does not have yet (its static finite elements are above); Kalker's exact theory gives the reference values (section \"The creep-force models against Kalker's exact theory\" above). The thesis' own finite-element results of Examples #1 and #2 (Figures 19, 21) and CONWHEEL's Example #2 solution are not available as numbers, so those figures compare ours with exact Hertz and the half-space only.".into(),
         "Steady curving, thesis §5.4, Figures 27–32: the thesis' profile pair (CNA 33-inch wheel on AREA 132-lb rail) is not available, so the curves above (a substitute North American pair) compare in their trends, not their numbers; case 1 runs on R = 762 m (2500 ft), an input changed on purpose, because our pair flanges on the thesis' 349 m (1145 ft).".into(),
     ]);
 }
