@@ -6,6 +6,7 @@
 
 use super::ElementKind;
 use thiserror::Error;
+use wheelrail_core::fmt::Sig;
 
 /// The contact semi-axes that size a body block \[m\]: `a` along the rolling
 /// direction x, `b` laterally along y (docs/conventions.md, "Hertz and
@@ -99,7 +100,7 @@ impl Default for MeshOptions {
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum MeshError {
     /// An option or input is out of its range.
-    #[error("mesh option `{field}` = {value}: {expected}")]
+    #[error("mesh option `{field}` = {}: {expected}", Sig(*value))]
     InvalidOption {
         /// the option's name (its key in a case file)
         field: &'static str,
@@ -110,7 +111,7 @@ pub enum MeshError {
     },
     /// The block would end inside the potential-contact grid.
     #[error(
-        "mesh option `{field}` = {value} m: the block must reach beyond the potential-contact grid, whose edge is at {grid_edge} m"
+        "mesh option `{field}` = {} m: the block must reach beyond the potential-contact grid, whose edge is at {} m (with the translated condensation the grid is extended to 2 nx − 1 columns along x)", Sig(*value), Sig(*grid_edge)
     )]
     BlockWithinGrid {
         /// `half_length` or `half_width`
@@ -121,7 +122,7 @@ pub enum MeshError {
         grid_edge: f64,
     },
     /// The body's surface cannot be meshed at lateral position `y`.
-    #[error("{body} surface at y = {y} m: {problem} (value {value} m)")]
+    #[error("{body} surface at y = {} m: {problem} (value {} m); narrow the block (`half_width`)", Sig(*y), Sig(*value))]
     Surface {
         /// `"wheel"` or `"rail"`
         body: &'static str,

@@ -1,0 +1,150 @@
+//! End-to-end tests of `wheelrail fem`: the Example #1 numbers against
+//! exact Hertz (mpmath quadrature, Moas 1987 §4.4 bodies), the reactions
+//! against the load (thesis eq. 4.1), the files written, and bad input
+//! refused naming its key with nothing written.
+
+mod common;
+
+use common::{bin, fails_with, json};
+use std::path::Path;
+
+/// Exact Hertz for the thesis' Example #1 by an mpmath quadrature of the
+/// Hertz integrals (data/reference/hertz_mpmath.out; the same values as
+/// crates/wheelrail/src/thesis.rs EX1_MPMATH_*).
+const HERTZ_A_M: f64 = 3.796_207_708_105_88e-3;
+const HERTZ_B_M: f64 = 2.719_739_235_093_21e-3;
+const HERTZ_P0_PA: f64 = 719_976_984.754_866_6;
+
+/// Example #1 on a small grid: a case in `dir` with `fem` extra lines.
+fn ex1_case(dir: &Path, grid: usize, fem: &str) -> std::path::PathBuf {
+    let text = format!(
+        r#"title = "Example #1, small FE"
+[materials]
+wheel = {{ youngs_modulus = "30e6 psi", poisson_ratio = 0.30 }}
+rail = {{ youngs_modulus = "30e6 psi", poisson_ratio = 0.30 }}
+[hertz]
+normal_load = "3500 lbf"
+body1 = {{ radius_rolling = "16.5 in", radius_lateral = "inf" }}
+body2 = {{ radius_rolling = "inf", radius_lateral = "10 in" }}
+[contact]
+gap = "hertz"
+problem = "normal"
+[contact.grid]
+nx = {grid}
+ny = {grid}
+margin = 0.15
+[fem]
+{fem}
+"#
+    );
+    let p = dir.join("ex1_fem.toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// Source: exact Hertz (closed form, evaluated by an independent mpmath
+/// quadrature) and the equilibrium of the FE bodies (thesis eq. 4.1:
+/// Σ R at WTOP = −P). The issue's bounds: p0 within 3 %, a and b within
+/// 5 %, reactions to 1e-8. A 10 × 10 grid is enough to test them: the
+/// piecewise-constant pressure's error at 10² cells is ~1–2 % in p_max.
+#[test]
+fn example1_against_hertz_and_the_reactions_against_the_load() {
+    let d = common::tmp("fem", "ex1");
+    let case = ex1_case(&d, 10, "");
+    let out = d.join("out");
+    let o = bin()
+        .args([
+            "fem",
+            case.to_str().unwrap(),
+            "--json",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    let v = json(&o);
+    let f = |k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k} missing: {v}"));
+    let p = f("p_max");
+    assert!((p / HERTZ_P0_PA - 1.0).abs() < 0.03, "p_max {p}");
+    assert!((f("a") / HERTZ_A_M - 1.0).abs() < 0.05, "a {}", f("a"));
+    assert!((f("b") / HERTZ_B_M - 1.0).abs() < 0.05, "b {}", f("b"));
+    let n = f("fn");
+    // the half-space solution's load, which is the case's 3500 lbf
+    assert!((n / (3500.0 * 4.448_221_615_260_5) - 1.0).abs() < 1e-8, "fn {n}");
+    assert!((f("reaction_sum") + n).abs() < 1e-8 * n, "WTOP {} vs {n}", f("reaction_sum"));
+    assert!((f("reaction_sum_rail") - n).abs() < 1e-8 * n, "RBOT {}", f("reaction_sum_rail"));
+    assert!(f("n_dof") > 0.0 && f("n_elements") > 0.0);
+    for k in ["mesh", "assembly", "ordering", "factorisation", "condensation", "contact", "recovery"] {
+        assert!(v["time_s"][k].as_f64().unwrap() >= 0.0, "{k}");
+    }
+    // the files, and the VTK files carry the fields ParaView shows
+    for name in ["wheel.vtu", "rail.vtu", "surface.csv", "pressure_axes.svg", "pressure_fe.svg"] {
+        assert!(out.join(name).is_file(), "{name} missing");
+    }
+    let vtu = std::fs::read_to_string(out.join("wheel.vtu")).unwrap();
+    for field in ["displacement", "von_mises", "principal_stress", "contact_pressure"] {
+        assert!(vtu.contains(&format!("Name=\"{field}\"")), "{field} not in wheel.vtu");
+    }
+    // the surface CSV's pressures carry the load: Σ p ΔA = fn (ΔA from its own cell spacing)
+    let csv = std::fs::read_to_string(out.join("surface.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 100);
+    let dx = rows[1][0] - rows[0][0];
+    let dy = rows[10][1] - rows[0][1];
+    let total: f64 = rows.iter().map(|r| r[3]).sum::<f64>() * dx * dy;
+    assert!((total / n - 1.0).abs() < 1e-9, "Σ p ΔA {total} vs {n}");
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// Source: the bad-input contract (README: exit 1, the file and key named,
+/// nothing written). Each case is one wrong key.
+#[test]
+fn bad_fem_input_is_refused_naming_the_key() {
+    let d = common::tmp("fem", "bad");
+    let out = d.join("out");
+    let cases: [(&str, &str, &[&str]); 4] = [
+        ("element = \"hex27\"", "hex27", &["[fem] element", "\"hex20\", \"hex8\""]),
+        ("half_length = \"1 mm\"", "short", &["half_length"]),
+        ("half_length = \"10 mm\"\nhalf_length_in_a = 3", "both", &["half_length / half_length_in_a", "not both"]),
+        ("condensation = \"fast\"", "cond", &["[fem] condensation", "\"translated\""]),
+    ];
+    for (extra, name, needles) in cases {
+        let sub = d.join(name);
+        std::fs::create_dir_all(&sub).unwrap();
+        let case = ex1_case(&sub, 10, extra);
+        fails_with(
+            &["fem", case.to_str().unwrap(), "--out", out.to_str().unwrap()],
+            &sub,
+            needles,
+        );
+        assert!(!out.exists(), "{name}: output written on failure");
+    }
+    // a rolling problem is not static
+    let case = ex1_case(&d, 10, "");
+    let text = std::fs::read_to_string(&case)
+        .unwrap()
+        .replace("problem = \"normal\"", "problem = \"rolling\"\nfriction = 0.3\nxi = 0.001");
+    std::fs::write(&case, text).unwrap();
+    fails_with(
+        &["fem", case.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        &d,
+        &["[contact] problem", "normal"],
+    );
+    // a rail that is not straight along x cannot be extruded
+    let case = ex1_case(&d, 10, "");
+    let text = std::fs::read_to_string(&case)
+        .unwrap()
+        .replace("body2 = { radius_rolling = \"inf\"", "body2 = { radius_rolling = \"5 m\"");
+    std::fs::write(&case, text).unwrap();
+    fails_with(
+        &["fem", case.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        &d,
+        &["[hertz] body2.radius_rolling", "extrusion"],
+    );
+    assert!(!out.exists(), "output written on failure");
+    let _ = std::fs::remove_dir_all(&d);
+}
