@@ -9,7 +9,7 @@
 //! | [`hertz`] | exact Hertz: [`hertz::ellipse`] (semi-axes, p0, approach; Carlson elliptic integrals), [`hertz::stresses`] (stresses under the centre, τ_max, τ_oct) |
 //! | [`kalker`] | Kalker's linear theory: [`kalker::coefficients`] (C11, C22, C23 from Table E.3 and its asymptotes), [`kalker::matrix`] (creep-force matrix, sign convention) |
 //! | [`creep`] | creep-force models behind one trait [`creep::CreepModel`]: [`creep::linear`], [`creep::heuristic`], [`creep::fastsim`], [`creep::polach`] (and [`exact::model`]); [`creep::registry`] names them with their options ([`creep::ModelSpec`]); sign convention |
-//! | [`exact`] | Kalker's exact half-space theory by boundary elements: grid, influence, normal and tangential solvers |
+//! | [`exact`] | Kalker's exact half-space theory by boundary elements: grid, influence, the compliance seam ([`exact::Compliance`]: half-space, dense), normal and tangential solvers, coupled outer iteration |
 //! | [`problem`] | the wheel/rail contact problem on it: [`problem::shape`] (gap per patch), [`problem::extent`] (potential contact area), [`problem::sharing`] (load shared by a wheel's patches), [`problem::regions`] (region cuts), [`problem::force`] (tangential problem, force target), [`problem::onset`] (flange onset); typed [`problem::ProblemError`] |
 //! | [`literature`] | every published number used here, with its citation |
 //! | [`error`] | typed errors carrying the offending numbers |

@@ -236,8 +236,8 @@ fn non_invariant_operator_satisfies_contact_and_friction_laws() {
     let normal = solve_normal(&op, &h, NormalTarget::Load(LOAD), &NormalOptions::default()).unwrap();
     let n = grid.len();
     let mut u = vec![0.0; n];
-    for k in 0..n {
-        u[k] = (0..n).map(|l| op.nn()[k * n + l] * normal.pressure[l]).sum();
+    for (k, uk) in u.iter_mut().enumerate() {
+        *uk = (0..n).map(|l| op.nn()[k * n + l] * normal.pressure[l]).sum();
     }
     let u_max = u.iter().fold(0.0_f64, |m, v| m.max(*v));
     let mut err = 0.0_f64;

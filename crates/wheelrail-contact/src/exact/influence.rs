@@ -17,9 +17,11 @@
 //!   difference parameter `K = (G/4)[(1−2ν₁)/G₁ − (1−2ν₂)/G₂]`
 //!   (Kalker 1990, eq. 1.64). It vanishes exactly for quasi-identical
 //!   materials (steel on steel: `K = 0`). It is **always dropped** here:
-//!   the normal and tangential problems are solved uncoupled;
+//!   the normal and tangential problems are solved uncoupled (as a
+//!   [`super::Compliance`], `Influence` reports `coupled() == false`);
 //!   [`HalfSpace::coupling`] reports `K` so that a caller can say how large
-//!   the neglected term is.
+//!   the neglected term is. A coupled operator is solved by the outer
+//!   iteration of [`super::coupled`].
 //!
 //! # Coefficients
 //!

@@ -370,44 +370,19 @@ pub fn solve_rolling_from<C: Compliance + ?Sized>(
     options: &TangentialOptions,
     start: Option<TractionStart>,
 ) -> Result<TangentialSolution, ExactError> {
-    all_finite([creepage.xi, creepage.eta, creepage.phi])?;
-    options.validate()?;
-    // T2a: the spin part of w_y at x + f·dx (CONTACT's facphi)
-    let x_offset = options.spin_offset * influence.grid().dx;
-    let rigid = |x: f64, y: f64| {
-        (
-            creepage.xi - creepage.phi * y,
-            creepage.eta + creepage.phi * (x + x_offset),
-        )
-    };
     let n = influence.grid().len();
     // no creepage, no traction: the residual scale ρ max|w| is zero, so a
     // warm start would be accepted as converged whatever it holds
     let creeping = creepage.xi != 0.0 || creepage.eta != 0.0 || creepage.phi != 0.0;
-    if let Some(st) = start.filter(|st| creeping && st.tx.len() == n && st.ty.len() == n) {
-        match solve(
-            influence,
-            pressure,
-            friction,
-            Kind::Rolling,
-            &rigid,
-            None,
-            options,
-            Some(st),
-        ) {
-            Err(ExactError::NotConverged { .. }) => {}
-            other => return other,
-        }
-    }
-    solve(
+    let start = start.filter(|st| creeping && st.tx.len() == n && st.ty.len() == n);
+    solve_kind(
         influence,
         pressure,
         friction,
-        Kind::Rolling,
-        &rigid,
+        TangentialProblem::Rolling(creepage),
         None,
         options,
-        None,
+        start,
     )
 }
 
@@ -436,9 +411,15 @@ pub fn solve_shift<C: Compliance + ?Sized>(
     shift: RigidShift,
     options: &TangentialOptions,
 ) -> Result<TangentialSolution, ExactError> {
-    all_finite([shift.sx, shift.sy, shift.rotation])?;
-    let rigid = |x: f64, y: f64| (shift.sx - shift.rotation * y, shift.sy + shift.rotation * x);
-    solve(influence, pressure, friction, Kind::Shift, &rigid, None, options, None)
+    solve_kind(
+        influence,
+        pressure,
+        friction,
+        TangentialProblem::Shift(shift),
+        None,
+        options,
+        None,
+    )
 }
 
 /// An extra tangential displacement difference \[m\] per grid element,
@@ -447,8 +428,10 @@ pub fn solve_shift<C: Compliance + ?Sized>(
 /// (T3 or T4).
 pub(crate) type ExtraDisplacement<'a> = Option<(&'a [f64], &'a [f64])>;
 
-/// [`solve_rolling_from`] and [`solve_shift`] with an extra displacement
-/// (for the coupled outer iteration).
+/// [`solve_rolling_from`] and [`solve_shift`], with an extra displacement
+/// (for the coupled outer iteration): the start (warm) if given, and if
+/// Newton does not converge from it, the usual (nested) start. The
+/// rolling slip's spin part is taken at x + f·dx (T2a).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn solve_kind<C: Compliance + ?Sized>(
     influence: &C,
@@ -617,7 +600,7 @@ fn solve<C: Compliance + ?Sized>(
         solver.rescale(pre);
         solver.rescale(1.0 / (sigma * pre));
     }
-    if !(scale > 0.0) {
+    if scale.is_nan() || scale <= 0.0 {
         // no rigid slip at all: the solution is t = 0, whatever the start held
         solver.t.iter_mut().for_each(|v| *v = 0.0);
     }
@@ -1140,10 +1123,9 @@ impl<C: Compliance + ?Sized> LinearSystem for Solver<'_, C> {
                 let b0 = blocks[0];
                 // q = Σ_m B_m y_(i+m, j), upstream elements already solved
                 let (mut qx, mut qy) = (0.0, 0.0);
-                for m in 1..=band.min(nx - 1 - i) {
+                for (m, bm) in blocks.iter().enumerate().take(band.min(nx - 1 - i) + 1).skip(1) {
                     let cu = self.pos[i + m + nx * j];
                     if cu != usize::MAX {
-                        let bm = blocks[m];
                         let (ux, uy) = (y[2 * cu], y[2 * cu + 1]);
                         qx += bm[0] * ux + bm[1] * uy;
                         qy += bm[2] * ux + bm[3] * uy;
