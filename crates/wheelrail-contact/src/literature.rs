@@ -116,3 +116,19 @@ pub const MOAS_EX2_R1P_POSITIVE_Y: f64 = 14.0 * 0.0254; // Moas 1987, §4.5: R'1
 pub const MOAS_EX2_R2P: f64 = 10.0 * 0.0254; // Moas 1987, §4.5: R'2 = 10.0 in
 /// P \[N\]: the normal load, 3500 lbf (Moas 1987, §4.5).
 pub const MOAS_EX2_LOAD: f64 = 3500.0 * wheelrail_core::units::LBF; // Moas 1987, §4.5: P = 3500 lbf
+
+// ---------------------------------------------------------------------------
+// Moas 1987, §4.4, Example #1 (crossed cylinders R1 = 16.5 in, R'2 = 10 in,
+// P = 3500 lbf, E = 30e6 psi, ν = 0.3): the exact Hertz solution, evaluated
+// independently by mpmath quadrature of the defining Hertz integrals
+// (`data/reference/hertz_mpmath.py`, output `data/reference/hertz_mpmath.out`).
+// ---------------------------------------------------------------------------
+
+/// a \[m\]: the semi-axis along the rolling direction of Example #1.
+pub const MOAS_EX1_MPMATH_A: f64 = 3.796_207_708_105_88e-3; // data/reference/hertz_mpmath.out: a = 0.0037962077081058805 m
+/// b \[m\]: the lateral semi-axis of Example #1.
+pub const MOAS_EX1_MPMATH_B: f64 = 2.719_739_235_093_21e-3; // data/reference/hertz_mpmath.out: b = 0.0027197392350932104 m
+/// p0 \[Pa\]: the maximum Hertz pressure of Example #1.
+pub const MOAS_EX1_MPMATH_P0: f64 = 719_976_984.754_866_6; // data/reference/hertz_mpmath.out: p0 = 719976984.75486658 Pa
+/// δ \[m\]: the approach of Example #1.
+pub const MOAS_EX1_MPMATH_APPROACH: f64 = 3.175_401_151_214_08e-5; // data/reference/hertz_mpmath.out: approach = 3.1754011512140794e-5 m

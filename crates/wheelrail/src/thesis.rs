@@ -12,16 +12,9 @@ pub const EX1_SIGMA_MAX_KSI: f64 = 104.0;
 /// Moas (1987), §4.4, Example #1: Δ = 7.55e-7 in³/lb.
 pub const EX1_DELTA_IN3_PER_LB: f64 = 7.55e-7;
 
-/// Independent evaluation of Example #1 by mpmath quadrature of the
-/// defining Hertz integrals (`data/reference/hertz_mpmath.py`, output in
-/// `data/reference/hertz_mpmath.out`): a \[m\].
-pub const EX1_MPMATH_A_M: f64 = 3.796_207_708_105_88e-3;
-/// Same source: b \[m\].
-pub const EX1_MPMATH_B_M: f64 = 2.719_739_235_093_21e-3;
-/// Same source: p0 \[Pa\].
-pub const EX1_MPMATH_P0_PA: f64 = 719_976_984.754_866_6;
-/// Same source: approach \[m\].
-pub const EX1_MPMATH_APPROACH_M: f64 = 3.175_401_151_214_08e-5;
+// The independent mpmath evaluation of Example #1 (a, b, p0, approach) is
+// `wheelrail_contact::literature::MOAS_EX1_MPMATH_*`, beside the other
+// Moas constants, so that the FE tests of wheelrail-fem read the same copy.
 
 /// Moas (1987), §5.4: lateral displacement at flanging for the CNA 33-inch
 /// wheel on AREA 132-lb rail, x_f = 0.0325 ft.

@@ -15,6 +15,7 @@ use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
+use wheelrail_contact::literature;
 use wheelrail_core::fmt::Sig;
 use wheelrail_core::units::{FOOT, INCH, PSI};
 use wheelrail_geometry::{ContactTable, Jump};
@@ -227,14 +228,14 @@ fn example1_section(o: &hertz::HertzOut, report: &mut Report, files: &mut Output
     let rows = vec![
         Comparison::new("a, semi-axis along x", Unit::MM_IN, h.a)
             .thesis(thesis::EX1_A_IN * INCH)
-            .reference(thesis::EX1_MPMATH_A_M, src),
+            .reference(literature::MOAS_EX1_MPMATH_A, src),
         Comparison::new("b, semi-axis along y", Unit::MM_IN, h.b)
             .thesis(thesis::EX1_B_IN * INCH)
-            .reference(thesis::EX1_MPMATH_B_M, src),
+            .reference(literature::MOAS_EX1_MPMATH_B, src),
         Comparison::new("σmax = p0", Unit::MPA_KSI, h.p0)
             .thesis(thesis::EX1_SIGMA_MAX_KSI * 1e3 * PSI)
-            .reference(thesis::EX1_MPMATH_P0_PA, src),
-        Comparison::new("approach", Unit::MM_IN, h.approach).reference(thesis::EX1_MPMATH_APPROACH_M, src),
+            .reference(literature::MOAS_EX1_MPMATH_P0, src),
+        Comparison::new("approach", Unit::MM_IN, h.approach).reference(literature::MOAS_EX1_MPMATH_APPROACH, src),
         Comparison::new(
             "Δ = (1/(A+B))·Σ(1−ν²)/E (eq. 2.6)",
             Unit::M3_PER_N_IN3_PER_LBF,
@@ -244,7 +245,7 @@ fn example1_section(o: &hertz::HertzOut, report: &mut Report, files: &mut Output
         Comparison::new("a/b", Unit::NONE, h.g)
             .thesis(thesis::EX1_A_IN / thesis::EX1_B_IN)
             .reference(
-                thesis::EX1_MPMATH_A_M / thesis::EX1_MPMATH_B_M,
+                literature::MOAS_EX1_MPMATH_A / literature::MOAS_EX1_MPMATH_B,
                 "ratio of the rows above",
             ),
         Comparison::new("τmax", Unit::MPA_KSI, h.tau_max).reference(thesis::EX1_BOUSSINESQ_TAU_MAX_PA, boussinesq),

@@ -26,6 +26,7 @@ use serde::Serialize;
 use std::path::Path;
 use wheelrail_contact::creep::{CreepInput, CreepModel, Creepage};
 use wheelrail_contact::exact::model::{Exact, ExactGrid};
+use wheelrail_contact::literature;
 use wheelrail_contact::HertzSolution;
 use wheelrail_core::units::{INCH, PSI};
 
@@ -256,21 +257,21 @@ pub fn sections(
             p1.normal.p_max,
         )
         .thesis(thesis::EX1_SIGMA_MAX_KSI * ksi)
-        .reference(thesis::EX1_MPMATH_P0_PA, src),
+        .reference(literature::MOAS_EX1_MPMATH_P0, src),
         Comparison::new("a = √(5⟨x²⟩), exact theory", Unit::MM_IN, t1.a_moment)
             .thesis(thesis::EX1_A_IN * INCH)
-            .reference(thesis::EX1_MPMATH_A_M, src),
+            .reference(literature::MOAS_EX1_MPMATH_A, src),
         Comparison::new("b = √(5⟨y²⟩), exact theory", Unit::MM_IN, t1.b_moment)
             .thesis(thesis::EX1_B_IN * INCH)
-            .reference(thesis::EX1_MPMATH_B_M, src),
+            .reference(literature::MOAS_EX1_MPMATH_B, src),
         Comparison::new("contact area, elements in contact", Unit::MM2_IN2, p1.normal.area)
             .thesis(pi * thesis::EX1_A_IN * thesis::EX1_B_IN * INCH * INCH)
             .reference(
-                pi * thesis::EX1_MPMATH_A_M * thesis::EX1_MPMATH_B_M,
+                pi * literature::MOAS_EX1_MPMATH_A * literature::MOAS_EX1_MPMATH_B,
                 "πab of the exact Hertz semi-axes (thesis: of its graph-read a, b)",
             ),
         Comparison::new("approach, exact theory", Unit::MM_IN, p1.normal.approach)
-            .reference(thesis::EX1_MPMATH_APPROACH_M, src),
+            .reference(literature::MOAS_EX1_MPMATH_APPROACH, src),
     ];
     report.comparisons(&ex1_rows);
     if let Some((q, d)) = report::worst(&ex1_rows, Comparison::vs_reference) {
