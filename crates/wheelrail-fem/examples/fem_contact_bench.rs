@@ -50,8 +50,15 @@ fn main() {
     let mesher = |g: &Grid| bodies.mesh(g, SemiAxes { a, b }, &options);
     let steel = Isotropic::default();
     let start = Instant::now();
-    let fe = FeContact::build(&grid, &mesher, (steel, steel), SolverOptions::default(), condensation, &mut |_, _, _| {})
-        .expect("the FE model builds");
+    let fe = FeContact::build(
+        &grid,
+        &mesher,
+        (steel, steel),
+        SolverOptions::default(),
+        condensation,
+        &mut |_, _, _| {},
+    )
+    .expect("the FE model builds");
     let (r1, r2) = (bodies.rolling_radius, bodies.rail_crown.radius_positive_y);
     let gap: Vec<f64> = (0..grid.len())
         .map(|k| {
@@ -65,7 +72,8 @@ fn main() {
         allow_edge_contact: true,
         ..NormalOptions::default()
     };
-    let normal = solve_normal(&fe.compliance, &gap, NormalTarget::Load(load), &options).expect("the normal problem solves");
+    let normal =
+        solve_normal(&fe.compliance, &gap, NormalTarget::Load(load), &options).expect("the normal problem solves");
     let contact = t.elapsed().as_secs_f64();
     let t = Instant::now();
     let tractions: Vec<[f64; 3]> = normal.pressure.iter().map(|&p| [p, 0.0, 0.0]).collect();

@@ -9,11 +9,11 @@ use common::{bin, fails_with, json};
 use std::path::Path;
 
 /// Exact Hertz for the thesis' Example #1 by an mpmath quadrature of the
-/// Hertz integrals (data/reference/hertz_mpmath.out; the same values as
-/// crates/wheelrail/src/thesis.rs EX1_MPMATH_*).
-const HERTZ_A_M: f64 = 3.796_207_708_105_88e-3;
-const HERTZ_B_M: f64 = 2.719_739_235_093_21e-3;
-const HERTZ_P0_PA: f64 = 719_976_984.754_866_6;
+/// Hertz integrals (data/reference/hertz_mpmath.out), kept with its
+/// citation in the library's literature module.
+use wheelrail_contact::literature::{
+    MOAS_EX1_MPMATH_A as HERTZ_A_M, MOAS_EX1_MPMATH_B as HERTZ_B_M, MOAS_EX1_MPMATH_P0 as HERTZ_P0_PA,
+};
 
 /// Example #1 on a small grid: a case in `dir` with `fem` extra lines.
 fn ex1_case(dir: &Path, grid: usize, fem: &str) -> std::path::PathBuf {
@@ -53,13 +53,7 @@ fn example1_against_hertz_and_the_reactions_against_the_load() {
     let case = ex1_case(&d, 10, "");
     let out = d.join("out");
     let o = bin()
-        .args([
-            "fem",
-            case.to_str().unwrap(),
-            "--json",
-            "--out",
-            out.to_str().unwrap(),
-        ])
+        .args(["fem", case.to_str().unwrap(), "--json", "--out", out.to_str().unwrap()])
         .output()
         .unwrap();
     let v = json(&o);
@@ -71,14 +65,36 @@ fn example1_against_hertz_and_the_reactions_against_the_load() {
     let n = f("fn");
     // the half-space solution's load, which is the case's 3500 lbf
     assert!((n / (3500.0 * 4.448_221_615_260_5) - 1.0).abs() < 1e-8, "fn {n}");
-    assert!((f("reaction_sum") + n).abs() < 1e-8 * n, "WTOP {} vs {n}", f("reaction_sum"));
-    assert!((f("reaction_sum_rail") - n).abs() < 1e-8 * n, "RBOT {}", f("reaction_sum_rail"));
+    assert!(
+        (f("reaction_sum") + n).abs() < 1e-8 * n,
+        "WTOP {} vs {n}",
+        f("reaction_sum")
+    );
+    assert!(
+        (f("reaction_sum_rail") - n).abs() < 1e-8 * n,
+        "RBOT {}",
+        f("reaction_sum_rail")
+    );
     assert!(f("n_dof") > 0.0 && f("n_elements") > 0.0);
-    for k in ["mesh", "assembly", "ordering", "factorisation", "condensation", "contact", "recovery"] {
+    for k in [
+        "mesh",
+        "assembly",
+        "ordering",
+        "factorisation",
+        "condensation",
+        "contact",
+        "recovery",
+    ] {
         assert!(v["time_s"][k].as_f64().unwrap() >= 0.0, "{k}");
     }
     // the files, and the VTK files carry the fields ParaView shows
-    for name in ["wheel.vtu", "rail.vtu", "surface.csv", "pressure_axes.svg", "pressure_fe.svg"] {
+    for name in [
+        "wheel.vtu",
+        "rail.vtu",
+        "surface.csv",
+        "pressure_axes.svg",
+        "pressure_fe.svg",
+    ] {
         assert!(out.join(name).is_file(), "{name} missing");
     }
     let vtu = std::fs::read_to_string(out.join("wheel.vtu")).unwrap();
@@ -107,10 +123,22 @@ fn bad_fem_input_is_refused_naming_the_key() {
     let d = common::tmp("fem", "bad");
     let out = d.join("out");
     let cases: [(&str, &str, &[&str]); 4] = [
-        ("element = \"hex27\"", "hex27", &["[fem] element", "\"hex20\", \"hex8\""]),
+        (
+            "element = \"hex27\"",
+            "hex27",
+            &["[fem] element", "\"hex20\", \"hex8\""],
+        ),
         ("half_length = \"1 mm\"", "short", &["half_length"]),
-        ("half_length = \"10 mm\"\nhalf_length_in_a = 3", "both", &["half_length / half_length_in_a", "not both"]),
-        ("condensation = \"fast\"", "cond", &["[fem] condensation", "\"translated\""]),
+        (
+            "half_length = \"10 mm\"\nhalf_length_in_a = 3",
+            "both",
+            &["half_length / half_length_in_a", "not both"],
+        ),
+        (
+            "condensation = \"fast\"",
+            "cond",
+            &["[fem] condensation", "\"translated\""],
+        ),
     ];
     for (extra, name, needles) in cases {
         let sub = d.join(name);
@@ -125,9 +153,10 @@ fn bad_fem_input_is_refused_naming_the_key() {
     }
     // a rolling problem is not static
     let case = ex1_case(&d, 10, "");
-    let text = std::fs::read_to_string(&case)
-        .unwrap()
-        .replace("problem = \"normal\"", "problem = \"rolling\"\nfriction = 0.3\nxi = 0.001");
+    let text = std::fs::read_to_string(&case).unwrap().replace(
+        "problem = \"normal\"",
+        "problem = \"rolling\"\nfriction = 0.3\nxi = 0.001",
+    );
     std::fs::write(&case, text).unwrap();
     fails_with(
         &["fem", case.to_str().unwrap(), "--out", out.to_str().unwrap()],
@@ -136,9 +165,10 @@ fn bad_fem_input_is_refused_naming_the_key() {
     );
     // a rail that is not straight along x cannot be extruded
     let case = ex1_case(&d, 10, "");
-    let text = std::fs::read_to_string(&case)
-        .unwrap()
-        .replace("body2 = { radius_rolling = \"inf\"", "body2 = { radius_rolling = \"5 m\"");
+    let text = std::fs::read_to_string(&case).unwrap().replace(
+        "body2 = { radius_rolling = \"inf\"",
+        "body2 = { radius_rolling = \"5 m\"",
+    );
     std::fs::write(&case, text).unwrap();
     fails_with(
         &["fem", case.to_str().unwrap(), "--out", out.to_str().unwrap()],

@@ -54,13 +54,13 @@ pub fn section(r: &FemResults, report: &mut Report, files: &mut Outputs) -> Resu
     let rows1 = vec![
         Comparison::new("Example #1: p_max, finite elements", Unit::MPA_KSI, o1.p_max)
             .thesis(thesis::EX1_SIGMA_MAX_KSI * 1e3 * wheelrail_core::units::PSI)
-            .reference(thesis::EX1_MPMATH_P0_PA, hertz_src),
+            .reference(wheelrail_contact::literature::MOAS_EX1_MPMATH_P0, hertz_src),
         Comparison::new("Example #1: a = √(5⟨x²⟩), finite elements", Unit::MM_IN, o1.a)
             .thesis(thesis::EX1_A_IN * wheelrail_core::units::INCH)
-            .reference(thesis::EX1_MPMATH_A_M, hertz_src),
+            .reference(wheelrail_contact::literature::MOAS_EX1_MPMATH_A, hertz_src),
         Comparison::new("Example #1: b = √(5⟨y²⟩), finite elements", Unit::MM_IN, o1.b)
             .thesis(thesis::EX1_B_IN * wheelrail_core::units::INCH)
-            .reference(thesis::EX1_MPMATH_B_M, hertz_src),
+            .reference(wheelrail_contact::literature::MOAS_EX1_MPMATH_B, hertz_src),
     ];
     report.comparisons(&rows1);
     let rows2 = vec![
