@@ -596,7 +596,7 @@ fn creep_traction_map_default_point_and_case_insensitive_options() {
 
 #[test]
 fn every_shipped_example_runs_with_its_command() {
-    // the command of a case file: [fem] → fem, [contact] → contact, [creep] → creep, [curving] → curve, [wheelset] → geometry, [hertz] → hertz
+    // the command of a case file: [contact] → contact, [creep] → creep, [curving] → curve, [wheelset] → geometry, [hertz] → hertz
     let mut n = 0;
     for entry in std::fs::read_dir(repo().join("examples")).unwrap() {
         let path = entry.unwrap().path();
@@ -604,9 +604,11 @@ fn every_shipped_example_runs_with_its_command() {
             continue;
         }
         let text = std::fs::read_to_string(&path).unwrap();
-        let command = if text.contains("\n[fem]") {
-            "fem"
-        } else if text.contains("[contact]") {
+        // the [fem] examples run in fem_cli.rs, which checks each one's claims
+        if text.contains("\n[fem]") {
+            continue;
+        }
+        let command = if text.contains("[contact]") {
             "contact"
         } else if text.contains("[creep]") {
             "creep"

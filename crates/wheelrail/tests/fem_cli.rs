@@ -178,3 +178,46 @@ fn bad_fem_input_is_refused_naming_the_key() {
     assert!(!out.exists(), "output written on failure");
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// The three shipped FE examples, each with the claim its comment makes
+/// (issue #11's tests). Sources: exact Hertz by mpmath (Example #1); the
+/// half-space exact solution of the same gap on the same grid, by the
+/// boundary-element solver, a second method (Example #2, S1002/UIC60); the
+/// bodies' equilibrium (thesis eq. 4.1) for all three. Bounds from the
+/// issue: p0 within 3 % and a, b within 5 % of Hertz; p_max and the
+/// contact area within 5 % of the half-space; reactions to 1e-8.
+#[test]
+fn shipped_fem_examples_meet_their_claims() {
+    for (name, hertz) in [
+        ("thesis_ex1_fem", true),
+        ("thesis_ex2_fem", false),
+        ("mbench_fem", false),
+    ] {
+        let d = common::tmp("fem", name);
+        let out = d.join("out");
+        let case = common::repo().join("examples").join(format!("{name}.toml"));
+        let o = bin()
+            .args(["fem", case.to_str().unwrap(), "--json", "--out", out.to_str().unwrap()])
+            .output()
+            .unwrap();
+        let v = json(&o);
+        let f = |k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{name}: {k} missing"));
+        let hs = |k: &str| v["halfspace"][k].as_f64().unwrap();
+        let n = f("fn");
+        assert!((f("reaction_sum") + n).abs() < 1e-8 * n, "{name}: WTOP");
+        assert!((f("reaction_sum_rail") - n).abs() < 1e-8 * n, "{name}: RBOT");
+        if hertz {
+            assert!((f("p_max") / HERTZ_P0_PA - 1.0).abs() < 0.03, "{name}: p_max {}", f("p_max"));
+            assert!((f("a") / HERTZ_A_M - 1.0).abs() < 0.05, "{name}: a");
+            assert!((f("b") / HERTZ_B_M - 1.0).abs() < 0.05, "{name}: b");
+        }
+        assert!((f("p_max") / hs("p_max") - 1.0).abs() < 0.05, "{name}: p_max vs half-space");
+        assert!(
+            (f("contact_area") / hs("contact_area") - 1.0).abs() < 0.05,
+            "{name}: area {} vs half-space {}",
+            f("contact_area"),
+            hs("contact_area")
+        );
+        let _ = std::fs::remove_dir_all(&d);
+    }
+}
