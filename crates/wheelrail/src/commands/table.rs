@@ -333,18 +333,15 @@ pub fn run_build(path: &Path, out: Option<PathBuf>, json: bool) -> Result<()> {
     let mut summary = summary(&table);
     summary.error_map = Some(&map);
     outputs.add("table_report.json", serde_json::to_string_pretty(&summary)? + "\n");
-    outputs.write_all(&dir)?;
+    let written = outputs.write(&dir)?;
     drop(journal);
     let _ = std::fs::remove_file(&journal_path);
     if json {
         say(serde_json::to_string_pretty(&summary)?);
     } else {
         print_summary(&table);
-        say(format!(
-            "wrote creep_table.wrct, table_report.json, error_map.csv and error_map.svg to {}",
-            dir.display()
-        ));
     }
+    written.tell(json);
     Ok(())
 }
 
@@ -524,7 +521,7 @@ pub fn run_check(path: &Path, table_path: &Path, out: Option<PathBuf>, json: boo
     };
     let text = serde_json::to_string_pretty(&check)?;
     outputs.add("table_check.json", text.clone() + "\n");
-    outputs.write_all(&dir)?;
+    let written = outputs.write(&dir)?;
     if json {
         say(text);
     } else {
@@ -540,10 +537,7 @@ pub fn run_check(path: &Path, table_path: &Path, out: Option<PathBuf>, json: boo
             v.worst_at[3],
             v.worst_at[4]
         ));
-        say(format!(
-            "wrote error_map.csv, error_map.svg and table_check.json to {}",
-            dir.display()
-        ));
     }
+    written.tell(json);
     Ok(())
 }
