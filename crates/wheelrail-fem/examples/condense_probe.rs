@@ -1,4 +1,6 @@
 //! Probe: Example #1 by the FE contact model against the half-space.
+// Index loops mirror the sums of the formulas (Σₖ), as in the crate.
+#![allow(clippy::needless_range_loop)]
 use std::time::Instant;
 use wheelrail_contact::exact::{solve_normal, Compliance, Grid, HalfSpace, Influence, NormalOptions, NormalTarget};
 use wheelrail_fem::mesh::{CrossedBodies, MeshOptions, SemiAxes, Size};

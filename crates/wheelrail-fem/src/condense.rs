@@ -44,9 +44,10 @@
 //! patch, 1.4 ° at x = 10 mm on r0 = 0.42 m).
 //!
 //! The translation shortcut the issue names (loads on one cross-section,
-//! shifted along x) needs a block uniform along x far beyond the grid; the
-//! default blocks are graded there to keep them small, so the direct
-//! solves are used.
+//! shifted along x) works because the blocks are uniform along x over
+//! their whole length (`mesh::body`); it is done in `model`
+//! (`Condensation::Translated`, 3 ny solves per body) on the columns this
+//! module computes ([`columns`]).
 
 use crate::error::FemError;
 use crate::load::add_face_traction;

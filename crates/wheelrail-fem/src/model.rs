@@ -27,8 +27,12 @@
 //! coefficient of two cells a distance d apart is taken with the load at
 //! the block's middle, while in the contact problem the load may sit up to
 //! nx/2 cells off it, nearer one end. [`Condensation::Direct`] loads every
-//! cell (3 nx ny solves) and has no such error; the tests measure the
-//! difference.
+//! cell (3 nx ny solves) and has no such error. Measured
+//! (`tests/fe_contact.rs`, Example #1 on 8 × 8 cells over ±1.15 a ×
+//! ±1.15 b, half-length 3.5 a): the largest entry difference of the two
+//! compliances is 2.0e-3 of the largest diagonal entry, and p_max differs
+//! by 9.4e-6 relative; the asymmetry before symmetrisation is 1.6e-3
+//! translated against 8.0e-4 direct.
 //!
 //! # The normal–tangential coupling
 //!

@@ -9,6 +9,9 @@
 //! within CI time in a debug build; each test says why its size suffices.
 //! `--nocapture` shows the measured numbers.
 
+// Index loops mirror the sums and the 3 × 3 blocks (Σₖ, a, b), as in the crate.
+#![allow(clippy::needless_range_loop)]
+
 use std::sync::OnceLock;
 use wheelrail_contact::exact::gap;
 use wheelrail_contact::exact::{
@@ -101,9 +104,9 @@ fn rel(a: f64, b: f64) -> f64 {
 ///
 /// Measured (signed, largest over the cells; negative = the finite block
 /// stiffer): diagonal nn −5.6 %, −5.0 %, −4.4 %; xx −4.7 %, −1.3 %, −0.2 %;
-/// yy −2.2 %, −0.8 %, +0.2 %. A 4× block (98 s, left out) gave nn −3.6 %,
-/// xx +1.5 %, yy +1.2 %: the tangential diagonals' rigid offset is gone
-/// by 2× and they settle on the FE discretisation's floor. The quantity
+/// yy −2.2 %, −0.8 %, +0.2 %. A 4× block (left out: most of a 90 s run)
+/// gave nn −3.6 %, xx +1.5 %, yy +1.2 %: the tangential diagonals' rigid
+/// offset is gone by 2× and they settle on the FE discretisation's floor. The quantity
 /// insensitive to the offset, diagonal minus x-neighbour, does *not*
 /// converge better: nn −5.0 … −5.2 %, xx +4.4 … +4.7 %, yy +3.8 … +3.0 %
 /// for every block, the discretisation floor of this coarse grid (cell
