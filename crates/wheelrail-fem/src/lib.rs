@@ -19,6 +19,7 @@
 //! | [`solve`] | sparse Cholesky (AMD or METIS), static solves, reactions |
 //! | [`stress`] | Gauss-point and nodal stresses, von Mises, principal stresses |
 //! | [`condense`] | the bodies' flexibility on the contact grid: the FE compliance of the exact solver |
+//! | [`cache`] | built FE contact models kept per mesh and contact location |
 //! | [`model`] | the FE contact model: both bodies meshed, factorised and condensed (by translation along x) into the exact solver's compliance; recovery of the fields |
 //! | [`statics`] | the thesis' supports, factorised bodies, displacements, stresses and reactions from the contact tractions |
 //! | [`load`] | consistent nodal forces of surface tractions on element faces |
@@ -28,6 +29,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod assembly;
+pub mod cache;
 pub mod condense;
 pub mod constraint;
 pub mod element;
