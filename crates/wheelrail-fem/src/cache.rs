@@ -143,7 +143,6 @@ mod tests {
         assert!(!Arc::ptr_eq(&m1, &m3));
         assert_eq!(cache.len(), 1, "capacity 1 keeps the newest only");
         let _ = cache.get_or_build(&k0, || build(&k0)).unwrap();
-        drop(build);
         assert_eq!(builds, 3, "the first key was dropped by the second and built again");
     }
 }
