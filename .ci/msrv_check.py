@@ -7,8 +7,10 @@ built with directly. What is checked instead:
 
 1. the README's "Rust toolchain (X or newer)" equals `rust-version` in
    Cargo.toml;
-2. no package in the lock file (`cargo metadata --locked`) declares a
-   `rust-version` newer than it;
+2. no package the build can compile for this machine (`cargo metadata
+   --locked --filter-platform HOST`: dependencies behind a cfg that is not
+   set, such as faer's `cfg(loom)` test dependency, are left out) declares
+   a `rust-version` newer than it;
 3. our own code uses no standard-library API stabilised after it: clippy's
    `incompatible_msrv` lint (on by default, and `.ci/run` runs clippy with
    `-D warnings`) reads the same `rust-version`.
@@ -37,18 +39,25 @@ def main():
     if not r or r.group(1) != msrv:
         print(f"msrv: README.md must say 'Rust toolchain ({msrv} or newer)' (Cargo.toml rust-version)")
         return 1
+    host = next(
+        line.split(":", 1)[1].strip()
+        for line in subprocess.run(["rustc", "-vV"], check=True, capture_output=True, text=True).stdout.splitlines()
+        if line.startswith("host:")
+    )
     meta = json.loads(
         subprocess.run(
-            ["cargo", "metadata", "--format-version", "1", "--locked"],
+            ["cargo", "metadata", "--format-version", "1", "--locked", "--filter-platform", host],
             check=True,
             capture_output=True,
             text=True,
         ).stdout
     )
+    # the packages the resolved graph for this platform reaches
+    built = {node["id"] for node in meta["resolve"]["nodes"]}
     newer = sorted(
         (p["name"], p["version"], p["rust_version"])
         for p in meta["packages"]
-        if p.get("rust_version") and version(p["rust_version"]) > version(msrv)
+        if p["id"] in built and p.get("rust_version") and version(p["rust_version"]) > version(msrv)
     )
     if newer:
         print(f"msrv: these packages need a newer Rust than the stated {msrv}:")
@@ -56,7 +65,7 @@ def main():
             print(f"  {name} {v} needs {rv}")
         print("raise rust-version in Cargo.toml and the README together, or pin older versions")
         return 1
-    n = sum(1 for p in meta["packages"] if p.get("rust_version"))
+    n = sum(1 for p in meta["packages"] if p["id"] in built and p.get("rust_version"))
     print(f"msrv OK: rust-version {msrv}; {n} packages declare one, none newer")
     return 0
 
