@@ -13,23 +13,14 @@
 //! growth 2), condensed by translation unless `direct`. One process per
 //! case, so that VmHWM is that case's peak. Timings in docs/fem.md.
 
+mod common;
+use common::vm_hwm_mib;
 use std::time::Instant;
 use wheelrail_contact::exact::{solve_normal, Grid, NormalOptions, NormalTarget};
 use wheelrail_contact::literature::{MOAS_EX1_MPMATH_A, MOAS_EX1_MPMATH_B, MOAS_EX1_MPMATH_P0};
 use wheelrail_fem::mesh::{CrossedBodies, MeshOptions, SemiAxes, Size};
 use wheelrail_fem::model::{Condensation, FeContact};
 use wheelrail_fem::{Isotropic, SolverOptions};
-
-fn vm_hwm_mib() -> f64 {
-    std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("VmHWM:"))
-                .and_then(|l| l.split_whitespace().nth(1).and_then(|v| v.parse::<f64>().ok()))
-        })
-        .map_or(f64::NAN, |kib| kib / 1024.0)
-}
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

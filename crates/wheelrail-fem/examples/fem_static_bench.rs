@@ -28,23 +28,14 @@
 //! the largest); the rail-like block, long in the rolling direction, is
 //! the shape of the bodies to come and meets the goals.
 
+mod common;
+use common::vm_hwm_mib;
 use std::time::Instant;
 use wheelrail_fem::load::{add_pressure, faces_on_node_set};
 use wheelrail_fem::mesh::structured::Block;
 use wheelrail_fem::mesh::ElementKind;
 use wheelrail_fem::stress::{nodal_stresses, von_mises};
 use wheelrail_fem::{Constraints, Isotropic, Ordering, SolverOptions, StaticSolver};
-
-fn vm_hwm_mib() -> f64 {
-    std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("VmHWM:"))
-                .and_then(|l| l.split_whitespace().nth(1).and_then(|v| v.parse::<f64>().ok()))
-        })
-        .map_or(f64::NAN, |kib| kib / 1024.0)
-}
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();

@@ -223,15 +223,12 @@ pub fn section(r: &TableResults, report: &mut Report, files: &mut Outputs) -> Re
             })
             .fold(0.0, f64::max)
     };
+    let worst_point = v.max.iter().copied().fold(0.0, f64::max);
+    let p95 = v.p95.iter().copied().fold(0.0, f64::max);
     report.shows(&format!(
-        "an interpolated table gives the exact theory's creep forces at a fast model's cost: at {} random points its largest error is {:.1} % of μN in Fx, {:.1} % in Fy and {:.1} % in the spin moment (95 % of the points within {:.1} %, {:.1} %, {:.1} %); along the two sweeps below it is off by at most {:.1} % of μN, FASTSIM by {:.1} % and Polach by {:.1} %. It is not yet within 1 % everywhere.",
-        v.points,
-        100.0 * v.max[0],
-        100.0 * v.max[1],
-        100.0 * v.max[2],
-        100.0 * v.p95[0],
-        100.0 * v.p95[1],
-        100.0 * v.p95[2],
+        "an interpolated table gives the exact theory's creep forces at a fast model's cost: its largest error at the random points is {:.1} % (95 % of them within {:.1} %; per force above), and along the two sweeps below it is off by at most {:.1} % of μN where FASTSIM is off by {:.1} % and Polach by {:.1} %. It is not yet within 1 % everywhere.",
+        100.0 * worst_point,
+        100.0 * p95,
         sweep_err("table"),
         sweep_err("fastsim"),
         sweep_err("polach"),
