@@ -332,8 +332,13 @@ impl PointSource for ModelSource {
             });
             groups[g].1.push(k);
         }
-        // split big groups so that both cores stay busy at the end
-        let chunk = (queries.len() / (4 * rayon::current_num_threads().max(1))).max(16);
+        // split big groups so that both cores stay busy at the end. The
+        // chunking must not depend on the thread count: each task warm-starts
+        // the model from its previous point, so a chunk boundary changes the
+        // results in their last bits (a fixed 8 tasks per batch, four per
+        // core on two cores, keeps the tables bit-identical for any
+        // RAYON_NUM_THREADS)
+        let chunk = (queries.len() / 8).max(16);
         let tasks: Vec<&[usize]> = groups.iter().flat_map(|(_, v)| v.chunks(chunk)).collect();
         type TaskResult = Result<Vec<(usize, [f64; 3])>, BuildError>;
         let results: Vec<TaskResult> = tasks
