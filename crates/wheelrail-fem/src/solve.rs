@@ -56,6 +56,19 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, Mat, MatMut, Par, Side};
 use std::time::Instant;
 
+/// The parallelism of faer's numeric factorisation and solves: a fixed
+/// task count, not `Par::rayon(0)` (one task per thread of the pool).
+/// faer and gemm split the supernodal updates and the dense products into
+/// as many parts as this says, and the parts' sums are added in that
+/// split's order: with the pool's size the results (e.g. the reaction sum)
+/// changed in their last bits between `RAYON_NUM_THREADS=1` and `=2`. A
+/// fixed count gives the same bits for any pool; the tasks still run on
+/// all of the pool's threads (2 is this project's reference machine, and
+/// more threads help little at the meshes' sizes).
+fn par() -> Par {
+    Par::rayon(2)
+}
+
 /// The fill-reducing ordering of the reduced unknowns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Ordering {
@@ -183,7 +196,7 @@ impl StaticSolver {
             SymbolicSparseColMatRef::new_checked(p.n, p.n, &p.col_ptr, None, &p.row_idx),
             &reduced,
         );
-        let par = Par::rayon(0);
+        let par = par();
         let mut l_values = vec![0.0; self.symbolic.len_val()];
         let mut mem = MemBuffer::try_new(
             self.symbolic
@@ -280,7 +293,7 @@ impl StaticSolver {
 
     /// Solves (Tᵀ K T) x = b in place for the columns of `rhs` (n_free × k).
     pub fn solve_reduced_in_place(&self, rhs: MatMut<'_, f64>) {
-        let par = Par::rayon(0);
+        let par = par();
         let mut mem = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(rhs.ncols(), par));
         LltRef::new(&self.symbolic, &self.l_values).solve_in_place_with_conj(
             Conj::No,
