@@ -207,11 +207,18 @@ fn shipped_fem_examples_meet_their_claims() {
         assert!((f("reaction_sum") + n).abs() < 1e-8 * n, "{name}: WTOP");
         assert!((f("reaction_sum_rail") - n).abs() < 1e-8 * n, "{name}: RBOT");
         if hertz {
-            assert!((f("p_max") / HERTZ_P0_PA - 1.0).abs() < 0.03, "{name}: p_max {}", f("p_max"));
+            assert!(
+                (f("p_max") / HERTZ_P0_PA - 1.0).abs() < 0.03,
+                "{name}: p_max {}",
+                f("p_max")
+            );
             assert!((f("a") / HERTZ_A_M - 1.0).abs() < 0.05, "{name}: a");
             assert!((f("b") / HERTZ_B_M - 1.0).abs() < 0.05, "{name}: b");
         }
-        assert!((f("p_max") / hs("p_max") - 1.0).abs() < 0.05, "{name}: p_max vs half-space");
+        assert!(
+            (f("p_max") / hs("p_max") - 1.0).abs() < 0.05,
+            "{name}: p_max vs half-space"
+        );
         assert!(
             (f("contact_area") / hs("contact_area") - 1.0).abs() < 0.05,
             "{name}: area {} vs half-space {}",
