@@ -9,6 +9,9 @@
 //! within CI time in a debug build; each test says why its size suffices.
 //! `--nocapture` shows the measured numbers.
 
+// index loops over the 3 × 3 blocks and the grid read like the formulas
+#![allow(clippy::needless_range_loop)]
+
 use std::sync::OnceLock;
 use wheelrail_contact::exact::gap;
 use wheelrail_contact::exact::{
