@@ -295,7 +295,8 @@ ny = 8
     }
     // show each build's file (under the same thread count that built it)
     let case2 = case.clone();
-    same_json_across_threads("table-build-show", &d, &move |out: &Path, threads: &str| {
+    // `bytes` again: the length of the file just built
+    same_json_except("table-build-show", &d, &["bytes"], &move |out: &Path, threads: &str| {
         let o = bin()
             .current_dir(out.parent().unwrap())
             .env("RAYON_NUM_THREADS", threads)
@@ -323,8 +324,11 @@ ny = 8
 
 #[test]
 fn fem_is_deterministic() {
-    // Example #1 on 10 × 10 cells, built like fem_cli.rs's ex1_case (8 × 8
-    // with margin 0.15 is refused: the contact reaches the grid's edge)
+    // Example #1 (built like fem_cli.rs's ex1_case) on 6 × 6 cells with a
+    // wide margin (0.5; at 0.15 the contact reaches the grid's edge) and
+    // shallow blocks, hex20: 1.4 s a run. Small enough to be cheap, large
+    // enough for faer's factorisation to split its work: with
+    // Par::rayon(0) this case differed between 1 and 2 threads.
     let d = tmp("determ", "fem-case");
     let case = write(
         &d,
@@ -335,10 +339,11 @@ fn fem_is_deterministic() {
 gap = \"hertz\"
 problem = \"normal\"
 [contact.grid]
-nx = 10
-ny = 10
-margin = 0.15
+nx = 6
+ny = 6
+margin = 0.5
 [fem]
+depth_in_semi_axes = 3
 "
         ),
     );
