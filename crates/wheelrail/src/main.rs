@@ -99,7 +99,7 @@ enum Command {
         #[command(flatten)]
         common: CommonArgs,
     },
-    /// Static contact of a finite-element wheel and rail (the thesis' ch. 4): both bodies meshed around the contact of a [contact] case, condensed onto its grid and solved by the exact contact solver, beside the half-space solution; VTK files for ParaView.
+    /// Static contact of a finite-element wheel and rail (the thesis' ch. 4): both bodies meshed around the contact of a contact case (with `problem = "normal"`), condensed onto its grid and solved by the exact contact solver, beside the half-space solution; VTK files for ParaView.
     Fem {
         /// TOML case file (see docs/case-files.md)
         case: PathBuf,
