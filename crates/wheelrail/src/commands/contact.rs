@@ -244,13 +244,21 @@ impl ContactCase {
     }
 }
 
-fn choice<T: Copy>(case: &CaseFile, key: &str, value: &str, options: &[(&str, T)]) -> Result<T> {
+/// One of a few named options of `[section] key` (ignoring case), or an
+/// error naming the key and listing the names (`crate::case::choice` when
+/// each option needs its meaning told).
+pub(crate) fn one_of<T: Copy>(
+    case: &CaseFile,
+    (section, key): (&str, &str),
+    value: &str,
+    options: &[(&str, T)],
+) -> Result<T> {
     let v = value.trim().to_ascii_lowercase();
     match options.iter().find(|o| o.0 == v) {
         Some(o) => Ok(o.1),
         None => bail!(
             "{}: \"{v}\" is not one of {}",
-            case.at("contact", key),
+            case.at(section, key),
             options
                 .iter()
                 .map(|o| format!("\"{}\"", o.0))
@@ -278,9 +286,9 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
         Profiles,
     }
     let kind = match &c.gap {
-        Some(g) => choice(
+        Some(g) => one_of(
             case,
-            "gap",
+            ("contact", "gap"),
             g,
             &[
                 ("hertz", Kind::Hertz),
@@ -564,9 +572,9 @@ pub fn load_case(case: &CaseFile) -> Result<ContactCase> {
     };
     // the problem
     let problem_name = c.problem.as_deref().unwrap_or("normal");
-    let problem = choice(
+    let problem = one_of(
         case,
-        "problem",
+        ("contact", "problem"),
         problem_name,
         &[("normal", 0u8), ("rolling", 1), ("shift", 2)],
     )?;

@@ -18,7 +18,7 @@
 //! `pressure_fe.svg` (the FE pressure map).
 
 use crate::case::CaseFile;
-use crate::commands::contact::{self, ContactCase, GapKind, PatchResult, Problem};
+use crate::commands::contact::{self, one_of, ContactCase, GapKind, PatchResult, Problem};
 use crate::commands::geometry;
 use crate::output::{csv_string, say, Outputs};
 use crate::plot::{stacked_svg, Panel, Series};
@@ -36,7 +36,7 @@ use wheelrail_fem::statics::BodyResult;
 use wheelrail_fem::stress::{principal_stresses, von_mises};
 use wheelrail_fem::vtk::{write_vtu, Field};
 use wheelrail_fem::{Isotropic, Ordering, SolverOptions};
-use wheelrail_geometry::{gap_surfaces_for_row, ContactSolver, GapOptions};
+use wheelrail_geometry::ContactSolver;
 
 /// `[fem]`: the finite-element meshes and solver.
 #[derive(Debug, Default, Deserialize)]
@@ -76,22 +76,6 @@ pub struct FemCase {
     pub condensation: Condensation,
     /// the solver's ordering
     pub ordering: Ordering,
-}
-
-fn choice<T: Copy>(file: &CaseFile, key: &str, value: &str, options: &[(&str, T)]) -> Result<T> {
-    let v = value.trim().to_ascii_lowercase();
-    options
-        .iter()
-        .find(|(name, _)| *name == v)
-        .map(|(_, t)| *t)
-        .ok_or_else(|| {
-            let names: Vec<String> = options.iter().map(|(n, _)| format!("\"{n}\"")).collect();
-            anyhow!(
-                "{}: \"{value}\" is not one of {}",
-                file.at("fem", key),
-                names.join(", ")
-            )
-        })
 }
 
 /// Reads and validates a `fem` case.
@@ -163,18 +147,18 @@ pub fn load_case(file: &CaseFile) -> Result<FemCase> {
             mesh.faces_per_cell = f;
         }
         if let Some(e) = &r.element {
-            mesh.kind = choice(
+            mesh.kind = one_of(
                 file,
-                "element",
+                ("fem", "element"),
                 e,
                 &[("hex20", ElementKind::Hex20), ("hex8", ElementKind::Hex8)],
             )?;
         }
     }
     let condensation = match raw.and_then(|r| r.condensation.as_deref()) {
-        Some(v) => choice(
+        Some(v) => one_of(
             file,
-            "condensation",
+            ("fem", "condensation"),
             v,
             &[
                 ("translated", Condensation::Translated),
@@ -184,9 +168,9 @@ pub fn load_case(file: &CaseFile) -> Result<FemCase> {
         None => Condensation::Translated,
     };
     let ordering = match raw.and_then(|r| r.ordering.as_deref()) {
-        Some(v) => choice(
+        Some(v) => one_of(
             file,
-            "ordering",
+            ("fem", "ordering"),
             v,
             &[
                 ("nested_dissection", Ordering::NestedDissection),
@@ -321,31 +305,18 @@ pub fn solve(file: &CaseFile, case: &FemCase, progress: &mut dyn FnMut(&str, usi
             let mesher = |g: &Grid| bodies.mesh(g, semi, &options);
             FeContact::build(&grid, &mesher, mats, solver, case.condensation, &mut report).map_err(keyed)?
         }
-        GapKind::Profiles { shift, side, .. } => {
+        GapKind::Profiles {
+            surfaces, shift, side, ..
+        } => {
+            // the placement of the profiles (the gap surfaces of the contact case carry only the gap)
             let g = geometry::load_case(file)?;
             let contact_solver =
                 ContactSolver::new(&g.wheelset, &g.track, g.search.clone()).context("setting up the contact search")?;
             let row = contact_solver
                 .solve(*shift)
                 .with_context(|| file.at("contact.profiles", "shift"))?;
-            let raw = file.raw.contact.as_ref().and_then(|c| c.profiles.as_ref());
-            let mut gap_options = GapOptions::default();
-            if let Some(p) = raw {
-                if let Some(w) = &p.half_width {
-                    gap_options.half_width = file.positive("contact.profiles", "half_width", w, Dimension::Length)?;
-                }
-                if let Some(n) = p.samples {
-                    gap_options.samples = n;
-                }
-                if let Some(m) = &p.max_gap {
-                    gap_options.max_gap = file.positive("contact.profiles", "max_gap", m, Dimension::Length)?;
-                }
-            }
-            let surfaces = gap_surfaces_for_row(&contact_solver, &row, *side, &gap_options)
-                .with_context(|| file.at("contact.profiles", "shift / side"))?;
-            let surface = surfaces
-                .get(k)
-                .ok_or_else(|| anyhow!("{}: contact region {k} not found again", file.path.display()))?;
+            // the patches of the contact case are its surfaces, in order
+            let surface = &surfaces[k];
             let pc = ProfileContact {
                 wheelset: &g.wheelset,
                 track: &g.track,
