@@ -260,24 +260,7 @@ fn profile_is_deterministic() {
 fn table_build_and_show_are_deterministic() {
     let d = tmp("determ", "table-case");
     // the tiny exact-theory table of table_cli.rs
-    let case = write(
-        &d,
-        "t.toml",
-        r#"
-[table]
-model = "exact"
-poisson = [0.30]
-ratio_min = 0.5
-ratio_max = 2.0
-initial_nodes = [4, 5, 5, 5]
-max_passes = 1
-samples = 2
-validation = 20
-[table.exact]
-nx = 8
-ny = 8
-"#,
-    );
+    let case = write(&d, "t.toml", common::TINY_TABLE_CASE);
     // `bytes` (the table file's length) is excluded from the JSON: the
     // file's JSON header holds `seconds` as decimal text, whose length
     // varies with the timing. The files themselves are compared below.

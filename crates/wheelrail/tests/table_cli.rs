@@ -11,20 +11,7 @@ mod common;
 
 use common::{bin, fails_with, json, repo, tmp};
 
-const CASE: &str = r#"
-[table]
-model = "exact"
-poisson = [0.30]
-ratio_min = 0.5
-ratio_max = 2.0
-initial_nodes = [4, 5, 5, 5]
-max_passes = 1
-samples = 2
-validation = 20
-[table.exact]
-nx = 8
-ny = 8
-"#;
+const CASE: &str = common::TINY_TABLE_CASE;
 
 #[test]
 fn build_resumes_from_its_journal_and_matches_a_fresh_build() {

@@ -45,3 +45,20 @@ pub fn fails_with(args: &[&str], cwd: &Path, needles: &[&str]) {
         assert!(err.contains(n), "'{n}' not in: {err}");
     }
 }
+
+/// A tiny creep table of the exact theory (one ν, a/b 0.5 … 2, 4 × 5³
+/// nodes, 8 × 8 elements): seconds to build, for the table command tests.
+pub const TINY_TABLE_CASE: &str = r#"
+[table]
+model = "exact"
+poisson = [0.30]
+ratio_min = 0.5
+ratio_max = 2.0
+initial_nodes = [4, 5, 5, 5]
+max_passes = 1
+samples = 2
+validation = 20
+[table.exact]
+nx = 8
+ny = 8
+"#;
