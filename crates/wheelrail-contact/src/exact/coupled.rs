@@ -158,10 +158,57 @@ pub fn solve_coupled<C: Compliance + ?Sized>(
     tangential_options: &TangentialOptions,
     options: &CoupledOptions,
 ) -> Result<CoupledSolution, ExactError> {
+    solve_coupled_with(
+        op,
+        gap,
+        target,
+        friction,
+        problem,
+        Carried::default(),
+        normal_options,
+        tangential_options,
+        options,
+    )
+}
+
+/// What a step of a history carries into [`solve_coupled_with`]: a
+/// tangential displacement offset added to the slip (for transient rolling
+/// ([`super::transient`]): minus the previous step's displacement
+/// difference, convected), and a traction to start Newton from.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Carried<'a> {
+    /// (u_x, u_y) \[m\] per element, added to the slip as `A_tn p` is
+    pub offset: Option<(&'a [f64], &'a [f64])>,
+    /// the first tangential solve's warm start
+    pub start: Option<TractionStart<'a>>,
+}
+
+/// [`solve_coupled`] with a carried displacement offset and warm start
+/// ([`Carried`]).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn solve_coupled_with<C: Compliance + ?Sized>(
+    op: &C,
+    gap: &[f64],
+    target: NormalTarget,
+    friction: f64,
+    problem: TangentialProblem,
+    carried: Carried,
+    normal_options: &NormalOptions,
+    tangential_options: &TangentialOptions,
+    options: &CoupledOptions,
+) -> Result<CoupledSolution, ExactError> {
     options.validate()?;
     if !op.coupled() {
         let normal = solve_normal(op, gap, target, normal_options)?;
-        let tangential = solve_kind(op, &normal.pressure, friction, problem, None, tangential_options, None)?;
+        let tangential = solve_kind(
+            op,
+            &normal.pressure,
+            friction,
+            problem,
+            carried.offset,
+            tangential_options,
+            carried.start,
+        )?;
         return Ok(CoupledSolution {
             normal,
             tangential,
@@ -192,10 +239,23 @@ pub fn solve_coupled<C: Compliance + ?Sized>(
         }
         let normal = solve_normal(op, &h, target, normal_options)?;
         op.tangential_from_normal(&normal.pressure, &mut ux, &mut uy);
+        if let Some((ox, oy)) = carried.offset {
+            if ox.len() != n || oy.len() != n {
+                return Err(ExactError::LengthMismatch {
+                    expected: n,
+                    got: if ox.len() != n { ox.len() } else { oy.len() },
+                });
+            }
+            ux.iter_mut().zip(ox).for_each(|(u, o)| *u += o);
+            uy.iter_mut().zip(oy).for_each(|(u, o)| *u += o);
+        }
         let tangential = match &prev {
             Some((pn, pt, pux, puy)) if pn.pressure == normal.pressure && *pux == ux && *puy == uy => pt.clone(),
             _ => {
-                let start = prev.as_ref().map(|(_, t, _, _)| TractionStart { tx: &t.tx, ty: &t.ty });
+                let start = match &prev {
+                    Some((_, t, _, _)) => Some(TractionStart { tx: &t.tx, ty: &t.ty }),
+                    None => carried.start,
+                };
                 solve_kind(
                     op,
                     &normal.pressure,

@@ -13,6 +13,8 @@
 //! | [`normal`] | the normal problem: pressure ≥ 0, no penetration, given load or approach |
 //! | [`tangential`] | the tangential problem: steady rolling and transient shift with Coulomb friction |
 //! | [`coupled`] | coupled normal–tangential compliance: outer iteration between the two problems |
+//! | [`transient`] | transient rolling from rest: increments of whole elements, the state carried |
+//! | [`penalty`] | a penalty "stiffness in stick" in series with a compliance (the thesis' interface elements) |
 //! | [`model`] | `exact` as a [`crate::creep::CreepModel`] |
 
 pub mod compliance;
@@ -23,7 +25,9 @@ pub mod grid;
 pub mod influence;
 pub mod model;
 pub mod normal;
+pub mod penalty;
 pub mod tangential;
+pub mod transient;
 
 pub use compliance::{Block, Compliance, DenseCompliance};
 pub use coupled::{solve_coupled, CoupledOptions, CoupledSolution};
@@ -31,3 +35,5 @@ pub use error::ExactError;
 pub use grid::Grid;
 pub use influence::{Component, HalfSpace, Influence, Product};
 pub use normal::{solve_normal, NormalOptions, NormalSolution, NormalTarget};
+pub use penalty::Penalised;
+pub use transient::{RollingState, TransientOptions};
