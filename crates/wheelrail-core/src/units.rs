@@ -34,6 +34,9 @@ pub enum Dimension {
     InverseLength,
     /// kg·m² (moment of inertia)
     MomentOfInertia,
+    /// pascals per metre, N/m³ (a stiffness per unit area: the penalty
+    /// "stiffness in stick" of an interface)
+    StiffnessPerArea,
     /// a pure number (ratio, coefficient)
     Dimensionless,
 }
@@ -50,6 +53,7 @@ impl Dimension {
             Dimension::Mass => "kg",
             Dimension::InverseLength => "1/m",
             Dimension::MomentOfInertia => "kg m^2",
+            Dimension::StiffnessPerArea => "Pa/m",
             Dimension::Dimensionless => "1",
         }
     }
@@ -64,6 +68,7 @@ impl Dimension {
             Dimension::Mass => "mass",
             Dimension::InverseLength => "inverse length",
             Dimension::MomentOfInertia => "moment of inertia",
+            Dimension::StiffnessPerArea => "stiffness per unit area",
             Dimension::Dimensionless => "dimensionless number",
         }
     }
@@ -124,6 +129,13 @@ const UNITS: &[(&str, Dimension, f64)] = &[
     ("kg*m^2", Dimension::MomentOfInertia, 1.0),
     ("lb ft^2", Dimension::MomentOfInertia, LB * FOOT * FOOT),
     ("lb*ft^2", Dimension::MomentOfInertia, LB * FOOT * FOOT),
+    // stiffness per unit area (traction per displacement)
+    ("Pa/m", Dimension::StiffnessPerArea, 1.0),
+    ("N/m^3", Dimension::StiffnessPerArea, 1.0),
+    ("N/mm^3", Dimension::StiffnessPerArea, 1e9),
+    ("MPa/mm", Dimension::StiffnessPerArea, 1e9),
+    ("lbf/in^3", Dimension::StiffnessPerArea, LBF / (INCH * INCH * INCH)),
+    ("psi/in", Dimension::StiffnessPerArea, PSI / INCH),
     // dimensionless
     ("1", Dimension::Dimensionless, 1.0),
     ("%", Dimension::Dimensionless, 1e-2),
@@ -428,6 +440,22 @@ mod tests {
             6_894_757.293_168_36,
             max_relative = 1e-13
         );
+    }
+
+    /// The thesis' "stiffness in stick" (Moas 1987 Table 1: 1e7 … 5e8 in
+    /// its units, pounds and inches): 1 lbf/in³ = 4.4482216152605 N /
+    /// (0.0254 m)³ by the exact definitions of the pound-force and the
+    /// inch, and the same through psi/in.
+    #[test]
+    fn stiffness_per_area_units() {
+        let d = Dimension::StiffnessPerArea;
+        let k = parse_quantity("1e7 lbf/in^3", d).unwrap();
+        let exact = 1e7 * 4.448_221_615_260_5 / (0.0254f64 * 0.0254 * 0.0254);
+        assert!((k - exact).abs() <= 1e-14 * exact, "{k} vs {exact}");
+        let via_psi = parse_quantity("1e7 psi/in", d).unwrap();
+        assert!((k - via_psi).abs() <= 1e-14 * k);
+        assert_eq!(parse_quantity("2 N/mm^3", d).unwrap(), 2e9);
+        assert!(parse_quantity("1e7 psi", d).is_err(), "a pressure is not a stiffness per area");
     }
 
     #[test]

@@ -21,6 +21,7 @@
 //! | [`condense`] | the bodies' flexibility on the contact grid: the FE compliance of the exact solver |
 //! | [`cache`] | built FE contact models kept per mesh and contact location |
 //! | [`model`] | the FE contact model: both bodies meshed, factorised and condensed (by translation along x) into the exact solver's compliance; recovery of the fields |
+//! | [`rolling`] | steady and transient rolling with creepage on the FE compliance (exact stick, or the thesis' penalty), the reaction check |
 //! | [`statics`] | the thesis' supports, factorised bodies, displacements, stresses and reactions from the contact tractions |
 //! | [`load`] | consistent nodal forces of surface tractions on element faces |
 //! | [`vtk`] | `.vtu` files of a mesh and its results for ParaView |
@@ -38,6 +39,7 @@ pub mod load;
 pub mod material;
 pub mod mesh;
 pub mod model;
+pub mod rolling;
 pub mod solve;
 pub mod statics;
 pub mod stress;

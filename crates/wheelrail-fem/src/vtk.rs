@@ -162,16 +162,91 @@ fn write_fields(w: &mut impl Write, tag: &str, fields: &[Field]) -> std::io::Res
 /// [`VtkError::InvalidField`] before anything is written;
 /// [`VtkError::Io`] from `out`.
 pub fn write_vtu<W: Write>(out: W, mesh: &Mesh, point_data: &[Field], cell_data: &[Field]) -> Result<(), VtkError> {
-    let n_points = mesh.nodes.len();
-    let n_cells = mesh.n_elements();
-    check_finite("points", mesh.nodes.as_flattened())?;
+    let cells: Vec<&[usize]> = (0..mesh.n_elements()).map(|e| mesh.element(e)).collect();
+    write_cells(
+        out,
+        &mesh.nodes,
+        &cells,
+        mesh.kind.vtk_type(),
+        point_data,
+        cell_data,
+    )
+}
+
+/// The VTK cell type of a 4-node quadrilateral.
+const VTK_QUAD: u8 = 9;
+
+/// Writes a surface of 4-node quadrilaterals (`quads`, nodes
+/// counter-clockwise seen from the side the normal points to) over
+/// `points` with `cell_data` (one entry per quadrilateral) as a `.vtu` file
+/// (e.g. the contact grid with its tractions and stick/slip states).
+///
+/// # Errors
+/// As [`write_vtu`].
+pub fn write_quads_vtu<W: Write>(
+    out: W,
+    points: &[[f64; 3]],
+    quads: &[[usize; 4]],
+    cell_data: &[Field],
+) -> Result<(), VtkError> {
+    let cells: Vec<&[usize]> = quads.iter().map(|q| q.as_slice()).collect();
+    write_cells(out, points, &cells, VTK_QUAD, &[], cell_data)
+}
+
+/// Writes a ParaView collection (`.pvd`) of a time series: one `.vtu` file
+/// per step, `(time, file name relative to the .pvd)`.
+///
+/// # Errors
+/// [`VtkError::NotFinite`] for a time, [`VtkError::InvalidField`] for a
+/// file name that cannot stand in an XML attribute; [`VtkError::Io`].
+pub fn write_pvd<W: Write>(out: W, steps: &[(f64, &str)]) -> Result<(), VtkError> {
+    for (i, (t, name)) in steps.iter().enumerate() {
+        if !t.is_finite() {
+            return Err(VtkError::NotFinite {
+                field: "timestep".into(),
+                index: i,
+                value: *t,
+            });
+        }
+        if name.is_empty() || name.contains(['<', '>', '&', '"']) {
+            return Err(VtkError::InvalidField {
+                field: (*name).to_string(),
+                problem: "a file name must be non-empty, without < > & \"",
+            });
+        }
+    }
+    let mut w = BufWriter::new(out);
+    writeln!(w, "<?xml version=\"1.0\"?>")?;
+    writeln!(w, "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">")?;
+    writeln!(w, "  <Collection>")?;
+    for (t, name) in steps {
+        writeln!(w, "    <DataSet timestep=\"{t:e}\" part=\"0\" file=\"{name}\"/>")?;
+    }
+    writeln!(w, "  </Collection>")?;
+    writeln!(w, "</VTKFile>")?;
+    w.flush()?;
+    Ok(())
+}
+
+/// The unstructured grid of `cells` (node lists, all of VTK type `kind`).
+fn write_cells<W: Write>(
+    out: W,
+    points: &[[f64; 3]],
+    cells: &[&[usize]],
+    kind: u8,
+    point_data: &[Field],
+    cell_data: &[Field],
+) -> Result<(), VtkError> {
+    let n_points = points.len();
+    let n_cells = cells.len();
+    check_finite("points", points.as_flattened())?;
     for f in point_data {
         check_field(f, n_points, "point")?;
     }
     for f in cell_data {
         check_field(f, n_cells, "cell")?;
     }
-    if let Some(&bad) = mesh.connectivity.iter().find(|&&i| i >= n_points) {
+    if let Some(&bad) = cells.iter().flat_map(|c| c.iter()).find(|&&i| i >= n_points) {
         return Err(VtkError::InvalidField {
             field: format!("connectivity (node {bad})"),
             problem: "a node index beyond the mesh's nodes",
@@ -195,17 +270,16 @@ pub fn write_vtu<W: Write>(out: W, mesh: &Mesh, point_data: &[Field], cell_data:
         w,
         "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">"
     )?;
-    write_floats(&mut w, mesh.nodes.as_flattened(), 3)?;
+    write_floats(&mut w, points.as_flattened(), 3)?;
     writeln!(w, "        </DataArray>")?;
     writeln!(w, "      </Points>")?;
     writeln!(w, "      <Cells>")?;
-    let per = mesh.kind.nodes();
     writeln!(
         w,
         "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">"
     )?;
-    for e in 0..n_cells {
-        let line: Vec<String> = mesh.element(e).iter().map(usize::to_string).collect();
+    for c in cells {
+        let line: Vec<String> = c.iter().map(usize::to_string).collect();
         writeln!(w, "          {}", line.join(" "))?;
     }
     writeln!(w, "        </DataArray>")?;
@@ -213,13 +287,15 @@ pub fn write_vtu<W: Write>(out: W, mesh: &Mesh, point_data: &[Field], cell_data:
         w,
         "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">"
     )?;
-    for e in 0..n_cells {
-        writeln!(w, "          {}", (e + 1) * per)?;
+    let mut offset = 0;
+    for c in cells {
+        offset += c.len();
+        writeln!(w, "          {offset}")?;
     }
     writeln!(w, "        </DataArray>")?;
     writeln!(w, "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">")?;
     for _ in 0..n_cells {
-        writeln!(w, "          {}", mesh.kind.vtk_type())?;
+        writeln!(w, "          {kind}")?;
     }
     writeln!(w, "        </DataArray>")?;
     writeln!(w, "      </Cells>")?;
