@@ -47,10 +47,34 @@ pub struct Written {
 }
 
 impl Written {
-    /// `wrote 3 files to DIR: a.csv, b.svg, c.svg`
+    /// `wrote 3 files to DIR: a.csv, b.svg, c.svg`; a run of more than
+    /// three numbered files (`s_0000.vtu`, `s_0001.vtu`, …) is told as
+    /// `s_0000.vtu … s_0052.vtu (53 files)`.
     pub fn line(&self) -> String {
         let n = self.names.len();
-        let names: Vec<String> = self.names.iter().map(|p| p.display().to_string()).collect();
+        let all: Vec<String> = self.names.iter().map(|p| p.display().to_string()).collect();
+        // the name without its trailing digits, and its extension
+        let series = |s: &str| -> Option<(String, String)> {
+            let (stem, ext) = s.rsplit_once('.')?;
+            let base = stem.trim_end_matches(|c: char| c.is_ascii_digit());
+            (base.len() < stem.len()).then(|| (base.to_string(), ext.to_string()))
+        };
+        let mut names = Vec::new();
+        let mut i = 0;
+        while i < all.len() {
+            let mut j = i + 1;
+            if let Some(key) = series(&all[i]) {
+                while j < all.len() && series(&all[j]).as_ref() == Some(&key) {
+                    j += 1;
+                }
+            }
+            if j - i > 3 {
+                names.push(format!("{} … {} ({} files)", all[i], all[j - 1], j - i));
+            } else {
+                names.extend(all[i..j].iter().cloned());
+            }
+            i = j;
+        }
         format!(
             "wrote {n} file{} to {}: {}",
             if n == 1 { "" } else { "s" },
@@ -474,6 +498,18 @@ mod tests {
             names: vec![PathBuf::from("a.csv")],
         };
         assert_eq!(one.line(), "wrote 1 file to d: a.csv");
+        // a numbered series of more than three is told by its ends; three are listed
+        let mut names: Vec<PathBuf> = (0..53).map(|k| PathBuf::from(format!("s_2_{k:04}.vtu"))).collect();
+        names.push("s_2.pvd".into());
+        names.extend(["t_1.svg", "t_2.svg", "t_3.svg"].map(PathBuf::from));
+        let series = Written {
+            dir: PathBuf::from("o"),
+            names,
+        };
+        assert_eq!(
+            series.line(),
+            "wrote 57 files to o: s_2_0000.vtu … s_2_0052.vtu (53 files), s_2.pvd, t_1.svg, t_2.svg, t_3.svg"
+        );
     }
 
     #[test]

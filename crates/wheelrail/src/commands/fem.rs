@@ -19,6 +19,7 @@
 
 use crate::case::CaseFile;
 use crate::commands::contact::{self, one_of, ContactCase, GapKind, PatchResult, Problem};
+use crate::commands::fem_rolling::{self, RawFemRolling, RollingRun, RollingSpec};
 use crate::commands::geometry;
 use crate::output::{csv_string, say, Outputs};
 use crate::plot::{stacked_svg, Panel, Series};
@@ -64,6 +65,8 @@ pub struct RawFem {
     pub condensation: Option<String>,
     /// `"nested_dissection"` (default) or `"amd"`
     pub ordering: Option<String>,
+    /// `[fem.rolling]`: the rolling runs of a `problem = "rolling"` case
+    pub rolling: Option<RawFemRolling>,
 }
 
 /// A validated `fem` case.
@@ -76,18 +79,21 @@ pub struct FemCase {
     pub condensation: Condensation,
     /// the solver's ordering
     pub ordering: Ordering,
+    /// the rolling runs (`problem = "rolling"`)
+    pub rolling: Option<RollingSpec>,
 }
 
 /// Reads and validates a `fem` case.
 pub fn load_case(file: &CaseFile) -> Result<FemCase> {
     let contact = contact::load_case(file)?;
-    if !matches!(contact.problem, Problem::Normal) {
+    if matches!(contact.problem, Problem::Shift { .. }) {
         bail!(
-            "{}: `wheelrail fem` solves the static (normal) problem; set problem = \"normal\" (FE rolling contact is not built yet)",
+            "{}: `wheelrail fem` solves the static (\"normal\") and the \"rolling\" problem, not \"shift\"",
             file.at("contact", "problem")
         );
     }
     let raw = file.raw.fem.as_ref();
+    let rolling = fem_rolling::load_spec(file, &contact.problem, raw.and_then(|r| r.rolling.as_ref()))?;
     let d = MeshOptions::default();
     let mut mesh = MeshOptions {
         half_length: Size::TimesSemiAxis(3.5),
@@ -184,6 +190,7 @@ pub fn load_case(file: &CaseFile) -> Result<FemCase> {
         mesh,
         condensation,
         ordering,
+        rolling,
     })
 }
 
@@ -197,7 +204,10 @@ pub struct FemRun {
     pub fe: FeContact,
     /// the FE normal solution
     pub normal: NormalSolution,
-    /// the wheel's and the rail's recovered fields
+    /// the rolling runs (empty for the static problem)
+    pub rolling: Vec<RollingRun>,
+    /// the wheel's and the rail's recovered fields (under the first
+    /// rolling run's steady tractions, or the static pressure)
     pub wheel: BodyResult,
     pub rail: BodyResult,
     /// contact solve and recovery times \[s\]
@@ -343,9 +353,22 @@ pub fn solve(file: &CaseFile, case: &FemCase, progress: &mut dyn FnMut(&str, usi
     )
     .map_err(|e| anyhow!("{}: the normal problem on the FE compliance: {e}", file.path.display()))?;
     let contact_seconds = t.elapsed().as_secs_f64();
+    let rolling = match &case.rolling {
+        Some(spec) => fem_rolling::run_all(file, &case.contact, &fe, np, spec, progress)?,
+        None => Vec::new(),
+    };
     progress("recovering displacements and stresses", 0, 1);
     let t = Instant::now();
-    let tractions: Vec<[f64; 3]> = normal.pressure.iter().map(|&p| [p, 0.0, 0.0]).collect();
+    let tractions: Vec<[f64; 3]> = match rolling.first() {
+        Some(r) => {
+            let s = &r.steady;
+            let t = &s.tangential;
+            (0..s.normal.pressure.len())
+                .map(|k| [s.normal.pressure[k], t.tx[k], t.ty[k]])
+                .collect()
+        }
+        None => normal.pressure.iter().map(|&p| [p, 0.0, 0.0]).collect(),
+    };
     let (wheel, rail) = fe
         .recover(&tractions)
         .map_err(|e| anyhow!("{}: recovering the FE fields: {e}", file.path.display()))?;
@@ -355,6 +378,7 @@ pub fn solve(file: &CaseFile, case: &FemCase, progress: &mut dyn FnMut(&str, usi
         n_patches,
         fe,
         normal,
+        rolling,
         wheel,
         rail,
         contact_seconds,
@@ -732,11 +756,37 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
             run.n_patches
         );
     }
-    let files = outputs(&case, &run)?;
+    let mut files = outputs(&case, &run)?;
+    if let Some(np) = run.halfspace.normal.as_ref().filter(|_| !run.rolling.is_empty()) {
+        for (name, bytes) in fem_rolling::outputs(np, &run.rolling)?.into_files() {
+            files.add(name, bytes);
+        }
+    }
+    // a rerun with fewer creepages or increments leaves none of the old rolling files
+    files.replacing(fem_rolling::is_output_name);
+    let rolling = fem_rolling::summary(&run.fe, &run.rolling);
+    for r in &rolling {
+        let finite = [r.fx_steady, r.fy_steady, r.mz_steady, r.halfspace.fx, r.halfspace.fy, r.halfspace.mz]
+            .iter()
+            .chain(r.reaction_sum.iter())
+            .chain(r.history.iter().flatten())
+            .all(|v| v.is_finite());
+        if !finite {
+            bail!(
+                "{}: the FE rolling solution at ξ = {} gave a non-finite force",
+                file.path.display(),
+                Sig(r.creepage.xi)
+            );
+        }
+    }
     let dir = common.out_dir(&path.to_string_lossy());
     let written = files.write(&dir)?;
     if common.json {
-        say(serde_json::to_string_pretty(&out)?);
+        match rolling.len() {
+            0 => say(serde_json::to_string_pretty(&out)?),
+            1 => say(serde_json::to_string_pretty(&rolling[0])?),
+            _ => say(serde_json::to_string_pretty(&rolling)?),
+        }
         written.tell(true);
         return Ok(());
     }
@@ -788,6 +838,50 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
         "  time: mesh {:.2} s, assembly {:.2} s, ordering {:.2} s, factorisation {:.2} s, condensation {:.2} s, contact {:.3} s, recovery {:.2} s",
         t.mesh, t.assembly, t.ordering, t.factorisation, t.condensation, t.contact, t.recovery
     ));
+    for r in &rolling {
+        let p = |v: f64| v / r.mu_n;
+        say(format!(
+            "  rolling ξ = {}, η = {}, φ = {} 1/m: FE Fx/μN = {:+.5}, Fy/μN = {:+.5}, Mz = {:.4e} N·m; half-space Fx/μN = {:+.5} ({:+.2} %); {} stick / {} slip cells; μN = {:.1} N",
+            Sig(r.creepage.xi),
+            Sig(r.creepage.eta),
+            Sig(r.creepage.phi),
+            p(r.fx_steady),
+            p(r.fy_steady),
+            r.mz_steady,
+            p(r.halfspace.fx),
+            if r.halfspace.fx != 0.0 { 100.0 * (r.fx_steady / r.halfspace.fx - 1.0) } else { 0.0 },
+            r.n_stick,
+            r.n_slip,
+            r.mu_n
+        ));
+        if r.increments > 0 {
+            let end = r.history.last().map_or(0.0, |h| h[1]);
+            say(format!(
+                "    from rest: {} increments over {:.3} mm, end Fx/μN = {:+.5}{}; steady {:.3} s, transient {:.3} s",
+                r.increments,
+                r.history.last().map_or(0.0, |h| h[0]) * 1e3,
+                p(end),
+                if r.transient_steady == Some(true) { " (steady)" } else { " (not steady: see the warning)" },
+                r.time_s.steady,
+                r.time_s.transient
+            ));
+        }
+        say(format!(
+            "    reactions + (Fx, Fy, N) = ({:.1e}, {:.1e}, {:.1e}) N (eq. 4.3, 4.1)",
+            r.reaction_sum[0] + r.fx_steady,
+            r.reaction_sum[1] + r.fy_steady,
+            r.reaction_sum[2] + r.normal_load
+        ));
+        for q in &r.penalty {
+            say(format!(
+                "    stiffness in stick {} Pa/m ({} lbf/in³): Fx/μN = {:+.5}, {:.3} of exact stick",
+                Sig(q.stiffness_in_stick),
+                Sig(q.stiffness_in_stick_lbf_in3),
+                p(q.fx_steady),
+                q.ratio_to_exact
+            ));
+        }
+    }
     written.tell(false);
     Ok(())
 }

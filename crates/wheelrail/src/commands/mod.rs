@@ -4,6 +4,7 @@ pub mod contact;
 pub mod creep;
 pub mod curve;
 pub mod fem;
+pub mod fem_rolling;
 pub mod geometry;
 pub mod hertz;
 pub mod profile;
