@@ -455,7 +455,10 @@ mod tests {
         let via_psi = parse_quantity("1e7 psi/in", d).unwrap();
         assert!((k - via_psi).abs() <= 1e-14 * k);
         assert_eq!(parse_quantity("2 N/mm^3", d).unwrap(), 2e9);
-        assert!(parse_quantity("1e7 psi", d).is_err(), "a pressure is not a stiffness per area");
+        assert!(
+            parse_quantity("1e7 psi", d).is_err(),
+            "a pressure is not a stiffness per area"
+        );
     }
 
     #[test]

@@ -104,7 +104,11 @@ fn main() {
             "  {xi:<8.0e} {:+.5}   {:+.5}           {:+.3e}  {:.5}                {dt:.3}        {}",
             fe_sol.tangential.fx / mu_n,
             hs_sol.fx / mu_n,
-            if xi == 0.0 { 0.0 } else { fe_sol.tangential.fx / hs_sol.fx - 1.0 },
+            if xi == 0.0 {
+                0.0
+            } else {
+                fe_sol.tangential.fx / hs_sol.fx - 1.0
+            },
             lin / mu_n,
             fe_sol.iterations
         );
@@ -145,7 +149,11 @@ fn main() {
                 ..contact
             };
             let s = steady(&fe, &pc, Creepage::new(1e-3, 0.0, 0.0), &opts).unwrap();
-            println!("  SIS {sis:.0e} lbf/in³ = {:.3e} Pa/m: Fx/μN = {:+.4}", sis * per, s.tangential.fx / mu_n);
+            println!(
+                "  SIS {sis:.0e} lbf/in³ = {:.3e} Pa/m: Fx/μN = {:+.4}",
+                sis * per,
+                s.tangential.fx / mu_n
+            );
         }
     }
 }

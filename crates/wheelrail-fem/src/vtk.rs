@@ -163,14 +163,7 @@ fn write_fields(w: &mut impl Write, tag: &str, fields: &[Field]) -> std::io::Res
 /// [`VtkError::Io`] from `out`.
 pub fn write_vtu<W: Write>(out: W, mesh: &Mesh, point_data: &[Field], cell_data: &[Field]) -> Result<(), VtkError> {
     let cells: Vec<&[usize]> = (0..mesh.n_elements()).map(|e| mesh.element(e)).collect();
-    write_cells(
-        out,
-        &mesh.nodes,
-        &cells,
-        mesh.kind.vtk_type(),
-        point_data,
-        cell_data,
-    )
+    write_cells(out, &mesh.nodes, &cells, mesh.kind.vtk_type(), point_data, cell_data)
 }
 
 /// The VTK cell type of a 4-node quadrilateral.
@@ -217,7 +210,10 @@ pub fn write_pvd<W: Write>(out: W, steps: &[(f64, &str)]) -> Result<(), VtkError
     }
     let mut w = BufWriter::new(out);
     writeln!(w, "<?xml version=\"1.0\"?>")?;
-    writeln!(w, "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">")?;
+    writeln!(
+        w,
+        "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">"
+    )?;
     writeln!(w, "  <Collection>")?;
     for (t, name) in steps {
         writeln!(w, "    <DataSet timestep=\"{t:e}\" part=\"0\" file=\"{name}\"/>")?;

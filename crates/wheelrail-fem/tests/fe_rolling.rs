@@ -133,7 +133,12 @@ fn xi(v: f64) -> Creepage {
 fn steady_creep_force_against_half_space() {
     for v in [1e-4, 1e-3, 3e-3, 1e-2] {
         let (f, h) = (fe_steady(xi(v)).fx, hs_steady(xi(v)).fx);
-        eprintln!("ξ = {v:e}: FE Fx/μN = {:+.5}, half-space {:+.5}, {:+.2} %", f / (MU * LOAD), h / (MU * LOAD), 100.0 * (f / h - 1.0));
+        eprintln!(
+            "ξ = {v:e}: FE Fx/μN = {:+.5}, half-space {:+.5}, {:+.2} %",
+            f / (MU * LOAD),
+            h / (MU * LOAD),
+            100.0 * (f / h - 1.0)
+        );
         assert!((f / h - 1.0).abs() <= 0.05, "ξ = {v}: FE {f} vs half-space {h}");
         assert!(f < 0.0, "the force on the wheel opposes its creepage");
     }
@@ -174,7 +179,10 @@ fn linear_limit_against_kalker() {
         fe_steady(xi(0.0)).fx / (MU * LOAD)
     );
     assert!(grid_error <= 0.08, "half-space {hs} vs Kalker {kalker}");
-    assert!((fe / kalker - 1.0).abs() <= grid_error + 0.05, "FE {fe} vs Kalker {kalker}");
+    assert!(
+        (fe / kalker - 1.0).abs() <= grid_error + 0.05,
+        "FE {fe} vs Kalker {kalker}"
+    );
 }
 
 /// mirror_and_saturation
@@ -194,7 +202,12 @@ fn mirror_and_saturation() {
     );
     assert!((p.fy + m.fy).abs() <= 1e-6 * mu_n, "Fy {} vs {}", p.fy, m.fy);
     assert!((p.fx - m.fx).abs() <= 1e-6 * mu_n, "Fx {} vs {}", p.fx, m.fx);
-    assert!((p.mz + m.mz).abs() <= 1e-6 * mu_n * MOAS_EX1_MPMATH_A, "Mz {} vs {}", p.mz, m.mz);
+    assert!(
+        (p.mz + m.mz).abs() <= 1e-6 * mu_n * MOAS_EX1_MPMATH_A,
+        "Mz {} vs {}",
+        p.mz,
+        m.mz
+    );
     assert!(p.fy.abs() > 0.05 * mu_n, "a real lateral force: {}", p.fy);
     let grid = model().grid;
     let plus = fe_steady(xi(0.01));
@@ -229,7 +242,12 @@ fn transient_end_equals_steady() {
     let end = h.states.last().unwrap().solution.tangential.fx;
     let s = fe_steady(xi(1e-3)).fx;
     assert!((end - s).abs() <= 1e-6 * mu_n, "transient {end} vs steady {s}");
-    let fx: Vec<f64> = h.states.iter().skip(1).map(|s| s.solution.tangential.fx.abs()).collect();
+    let fx: Vec<f64> = h
+        .states
+        .iter()
+        .skip(1)
+        .map(|s| s.solution.tangential.fx.abs())
+        .collect();
     for w in fx.windows(2) {
         assert!(w[1] >= w[0] * (1.0 - 1e-9), "|Fx| grows: {w:?}");
     }
@@ -261,7 +279,10 @@ fn reactions_equal_contact_forces() {
     let r = wheel_reactions(&m.fe, &s).unwrap();
     let t = &s.tangential;
     for (name, r, f) in [("x", r[0], t.fx), ("y", r[1], t.fy), ("z", r[2], s.normal.load)] {
-        assert!((r + f).abs() <= 1e-9 * LOAD, "{name}: reaction {r} vs contact force {f}");
+        assert!(
+            (r + f).abs() <= 1e-9 * LOAD,
+            "{name}: reaction {r} vs contact force {f}"
+        );
     }
 }
 

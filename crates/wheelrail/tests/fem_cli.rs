@@ -151,18 +151,58 @@ fn bad_fem_input_is_refused_naming_the_key() {
         );
         assert!(!out.exists(), "{name}: output written on failure");
     }
-    // a rolling problem is not static
-    let case = ex1_case(&d, 10, "");
-    let text = std::fs::read_to_string(&case).unwrap().replace(
-        "problem = \"normal\"",
-        "problem = \"rolling\"\nfriction = 0.3\nxi = 0.001",
-    );
-    std::fs::write(&case, text).unwrap();
-    fails_with(
-        &["fem", case.to_str().unwrap(), "--out", out.to_str().unwrap()],
-        &d,
-        &["[contact] problem", "normal"],
-    );
+    // the transient shift is not a problem of `fem`; [fem.rolling] needs a rolling problem
+    let rolling = |dir: &Path, fem: &str, contact: &str| {
+        let case = ex1_case(dir, 10, fem);
+        let text = std::fs::read_to_string(&case)
+            .unwrap()
+            .replace("problem = \"normal\"", contact);
+        std::fs::write(&case, text).unwrap();
+        case
+    };
+    let bad: [(&str, &str, &[&str]); 6] = [
+        (
+            "",
+            "problem = \"shift\"\nfriction = 0.3\nshift_x = 1e-6",
+            &["[contact] problem", "\"shift\""],
+        ),
+        (
+            "[fem.rolling]\nxi = [0.001]",
+            "problem = \"normal\"",
+            &["[contact] problem", "[fem.rolling] needs"],
+        ),
+        (
+            "[fem.rolling]\nstiffness_in_stick = [\"1e7 psi\"]",
+            "problem = \"rolling\"\nfriction = 0.3\nxi = 0.001",
+            &["[fem.rolling] stiffness_in_stick", "stiffness per unit area"],
+        ),
+        (
+            "[fem.rolling]\nxi = [0.001, 2e6]",
+            "problem = \"rolling\"\nfriction = 0.3\nxi = 0.001",
+            &["[fem.rolling] xi", "beyond"],
+        ),
+        (
+            "[fem.rolling]\ncells_per_increment = 0",
+            "problem = \"rolling\"\nfriction = 0.3\nxi = 0.001",
+            &["[fem.rolling] cells_per_increment"],
+        ),
+        (
+            "[fem.rolling]\nsteady_tolerance = 0",
+            "problem = \"rolling\"\nfriction = 0.3\nxi = 0.001",
+            &["[fem.rolling] steady_tolerance"],
+        ),
+    ];
+    for (k, (fem, contact, needles)) in bad.into_iter().enumerate() {
+        let sub = d.join(format!("rolling{k}"));
+        std::fs::create_dir_all(&sub).unwrap();
+        let case = rolling(&sub, fem, contact);
+        fails_with(
+            &["fem", case.to_str().unwrap(), "--out", out.to_str().unwrap()],
+            &sub,
+            needles,
+        );
+        assert!(!out.exists(), "rolling case {k}: output written on failure");
+    }
     // a rail that is not straight along x cannot be extruded
     let case = ex1_case(&d, 10, "");
     let text = std::fs::read_to_string(&case).unwrap().replace(
@@ -227,4 +267,101 @@ fn shipped_fem_examples_meet_their_claims() {
         );
         let _ = std::fs::remove_dir_all(&d);
     }
+}
+
+/// Example #3 (`examples/thesis_ex3_fem_rolling.toml`) meets the claims of
+/// its comment (issue #13 item 4). Sources: Coulomb's law (saturation at
+/// μN, up to the traction's small share turned out of x by the elastic
+/// x–y coupling); the half-space exact theory on the same grid and
+/// pressure (a second method, printed beside the FE value); the
+/// transient history's end against the steady solve (two methods, to the
+/// case's steady tolerance 1e-6 μN per increment, whose geometric tail
+/// stays within 1e-4 μN); the reactions (thesis eq. 4.3, 4.1); the
+/// penalty's ordering (a spring in series lowers the force). The JSON
+/// holds the keys the issue names, one object per creepage.
+#[test]
+fn example3_rolling_meets_its_claims() {
+    let d = common::tmp("fem", "ex3");
+    let out = d.join("out");
+    let case = common::repo().join("examples/thesis_ex3_fem_rolling.toml");
+    let o = bin()
+        .args(["fem", case.to_str().unwrap(), "--json", "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let v = json(&o);
+    let runs = v.as_array().expect("two creepages: an array");
+    assert_eq!(runs.len(), 2);
+    for r in runs {
+        for key in [
+            "creepage",
+            "fx_steady",
+            "fy_steady",
+            "mz_steady",
+            "mu_n",
+            "n_dof",
+            "increments",
+            "time_s",
+            "history",
+        ] {
+            assert!(r.get(key).is_some(), "{key} missing: {r}");
+        }
+        let f = |k: &str| r[k].as_f64().unwrap();
+        let (mu_n, n) = (f("mu_n"), f("normal_load"));
+        assert!((mu_n / n - 0.65).abs() < 1e-12, "μ = 0.65");
+        let xi = r["creepage"]["xi"].as_f64().unwrap();
+        let fx = f("fx_steady");
+        let hs = r["halfspace"]["fx"].as_f64().unwrap();
+        if xi == 0.01 {
+            assert!((fx.abs() / mu_n - 1.0).abs() < 1e-3, "saturated: {}", fx / mu_n);
+            assert!(
+                r["increments"].as_u64().unwrap() <= 20,
+                "steady within a few increments"
+            );
+        } else {
+            assert_eq!(xi, 0.001);
+            assert!((fx / hs - 1.0).abs() < 0.05, "FE {fx} vs half-space {hs}");
+            let pen: Vec<f64> = r["penalty"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| p["fx_steady"].as_f64().unwrap().abs())
+                .collect();
+            assert_eq!(pen.len(), 3);
+            assert!(
+                pen[0] < pen[1] && pen[1] < pen[2] && pen[2] < fx.abs(),
+                "{pen:?} < {fx}"
+            );
+        }
+        let h = r["history"].as_array().unwrap();
+        assert_eq!(
+            h.len(),
+            r["increments"].as_u64().unwrap() as usize + 1,
+            "the start and each increment"
+        );
+        let end = h.last().unwrap()[1].as_f64().unwrap();
+        assert!((end - fx).abs() < 1e-4 * mu_n, "transient end {end} vs steady {fx}");
+        assert_eq!(r["transient_steady"], serde_json::Value::Bool(true));
+        let rs = &r["reaction_sum"];
+        assert!((rs[0].as_f64().unwrap() + fx).abs() < 1e-8 * n, "eq. 4.3");
+        assert!((rs[2].as_f64().unwrap() + n).abs() < 1e-8 * n, "eq. 4.1");
+    }
+    for name in [
+        "history.svg",
+        "penalty.svg",
+        "rolling.csv",
+        "surface_2.pvd",
+        "history_2.csv",
+        "traction_1.svg",
+        "wheel.vtu",
+    ] {
+        assert!(out.join(name).is_file(), "{name} written");
+    }
+    let pvd = std::fs::read_to_string(out.join("surface_2.pvd")).unwrap();
+    let steps = pvd.matches("<DataSet").count();
+    assert_eq!(steps, runs[1]["increments"].as_u64().unwrap() as usize + 1);
+    for line in pvd.lines().filter(|l| l.contains("file=")) {
+        let file = line.split("file=\"").nth(1).unwrap().split('"').next().unwrap();
+        assert!(out.join(file).is_file(), "{file} of the .pvd written");
+    }
+    let _ = std::fs::remove_dir_all(&d);
 }

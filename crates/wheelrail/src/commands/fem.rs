@@ -766,11 +766,18 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     files.replacing(fem_rolling::is_output_name);
     let rolling = fem_rolling::summary(&run.fe, &run.rolling);
     for r in &rolling {
-        let finite = [r.fx_steady, r.fy_steady, r.mz_steady, r.halfspace.fx, r.halfspace.fy, r.halfspace.mz]
-            .iter()
-            .chain(r.reaction_sum.iter())
-            .chain(r.history.iter().flatten())
-            .all(|v| v.is_finite());
+        let finite = [
+            r.fx_steady,
+            r.fy_steady,
+            r.mz_steady,
+            r.halfspace.fx,
+            r.halfspace.fy,
+            r.halfspace.mz,
+        ]
+        .iter()
+        .chain(r.reaction_sum.iter())
+        .chain(r.history.iter().flatten())
+        .all(|v| v.is_finite());
         if !finite {
             bail!(
                 "{}: the FE rolling solution at ξ = {} gave a non-finite force",
@@ -861,7 +868,11 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
                 r.increments,
                 r.history.last().map_or(0.0, |h| h[0]) * 1e3,
                 p(end),
-                if r.transient_steady == Some(true) { " (steady)" } else { " (not steady: see the warning)" },
+                if r.transient_steady == Some(true) {
+                    " (steady)"
+                } else {
+                    " (not steady: see the warning)"
+                },
                 r.time_s.steady,
                 r.time_s.transient
             ));

@@ -95,12 +95,18 @@ pub fn load_spec(file: &CaseFile, problem: &Problem, raw: Option<&RawFemRolling>
     };
     let cells = r.cells_per_increment.unwrap_or(1);
     if cells == 0 {
-        bail!("{}: at least 1 cell is expected", file.at("fem.rolling", "cells_per_increment"));
+        bail!(
+            "{}: at least 1 cell is expected",
+            file.at("fem.rolling", "cells_per_increment")
+        );
     }
     let mut stop = TransientStop::default();
     if let Some(m) = r.max_increments {
         if m < 2 {
-            bail!("{}: at least 2 increments are expected", file.at("fem.rolling", "max_increments"));
+            bail!(
+                "{}: at least 2 increments are expected",
+                file.at("fem.rolling", "max_increments")
+            );
         }
         stop.max_increments = m;
     }
@@ -206,8 +212,14 @@ pub fn run_all(
         let t = Instant::now();
         let st = steady(fe, &rc, *c, &opts).map_err(|e| explain(file, c, "steady rolling on the FE bodies", e))?;
         let steady_seconds = t.elapsed().as_secs_f64();
-        let halfspace = solve_rolling(&np.influence, &np.normal.pressure, spec.friction, *c, &case.tangential_options)
-            .map_err(|e| explain(file, c, "steady rolling on the half-space", e))?;
+        let halfspace = solve_rolling(
+            &np.influence,
+            &np.normal.pressure,
+            spec.friction,
+            *c,
+            &case.tangential_options,
+        )
+        .map_err(|e| explain(file, c, "steady rolling on the half-space", e))?;
         let mut penalties = Vec::new();
         for &k_pen in &spec.penalties {
             let pc = RollingContact {
@@ -393,7 +405,11 @@ pub fn summary(fe: &FeContact, runs: &[RollingRun]) -> Vec<RollingOut> {
                         stiffness_in_stick_lbf_in3: p.stiffness / LBF_PER_CUBIC_INCH,
                         fx_steady: p.solution.tangential.fx,
                         fy_steady: p.solution.tangential.fy,
-                        ratio_to_exact: if t.fx != 0.0 { p.solution.tangential.fx / t.fx } else { 0.0 },
+                        ratio_to_exact: if t.fx != 0.0 {
+                            p.solution.tangential.fx / t.fx
+                        } else {
+                            0.0
+                        },
                         stiffness_ratio: p.stiffness * self_c,
                         newton_iterations: p.solution.tangential.iterations,
                     })
@@ -475,9 +491,10 @@ pub fn is_output_name(name: &str) -> bool {
         || name == "history.svg"
         || name == "penalty.svg"
         || name == "penalty.csv"
-        || ["history_", "traction_", "surface_"]
-            .iter()
-            .any(|p| stem.strip_prefix(p).is_some_and(|r| r.chars().next().is_some_and(|c| c.is_ascii_digit())))
+        || ["history_", "traction_", "surface_"].iter().any(|p| {
+            stem.strip_prefix(p)
+                .is_some_and(|r| r.chars().next().is_some_and(|c| c.is_ascii_digit()))
+        })
 }
 
 /// The history plot (the thesis' Figures 23 and 24): Fx/μN against the
@@ -497,7 +514,10 @@ pub fn history_svg(runs: &[RollingRun], title: &str) -> Result<Option<String>> {
             .map(|s| (s.distance * 1e3, s.solution.tangential.fx / mu_n))
             .collect();
         let end = pts.last().map_or(0.0, |p| p.0);
-        series.push(Series::points(&format!("FE, rolling from rest, ξ = {}", Sig(r.creepage.xi)), pts));
+        series.push(Series::points(
+            &format!("FE, rolling from rest, ξ = {}", Sig(r.creepage.xi)),
+            pts,
+        ));
         series.push(Series::reference(
             &format!("half-space exact, steady, ξ = {}", Sig(r.creepage.xi)),
             vec![(0.0, r.halfspace.fx / mu_n), (end, r.halfspace.fx / mu_n)],
@@ -537,7 +557,10 @@ pub fn penalty_svg(runs: &[RollingRun], title: &str, thesis: &[(f64, f64)]) -> R
         ));
         series.push(Series::reference(
             &format!("FE, exact stick (no penalty), ξ = {}", Sig(r.creepage.xi)),
-            vec![(lo, r.steady.tangential.fx.abs() / mu_n), (hi, r.steady.tangential.fx.abs() / mu_n)],
+            vec![
+                (lo, r.steady.tangential.fx.abs() / mu_n),
+                (hi, r.steady.tangential.fx.abs() / mu_n),
+            ],
         ));
     }
     if !thesis.is_empty() {
@@ -595,7 +618,9 @@ pub fn outputs(np: &NormalPatch, runs: &[RollingRun]) -> Result<Outputs> {
             Some(h) => {
                 let mut hist = Vec::new();
                 let mut steps = Vec::new();
-                let names: Vec<String> = (0..h.states.len()).map(|n| format!("surface_{}_{n:04}.vtu", k + 1)).collect();
+                let names: Vec<String> = (0..h.states.len())
+                    .map(|n| format!("surface_{}_{n:04}.vtu", k + 1))
+                    .collect();
                 for (n, s) in h.states.iter().enumerate() {
                     let ts = &s.solution.tangential;
                     hist.push(vec![
@@ -667,7 +692,14 @@ pub fn outputs(np: &NormalPatch, runs: &[RollingRun]) -> Result<Outputs> {
         files.add(
             "penalty.csv",
             csv_string(
-                &["run", "xi", "sis_pa_per_m", "sis_lbf_per_in3", "fx_penalty_n", "fx_exact_n"],
+                &[
+                    "run",
+                    "xi",
+                    "sis_pa_per_m",
+                    "sis_lbf_per_in3",
+                    "fx_penalty_n",
+                    "fx_exact_n",
+                ],
                 &prow,
             )?,
         );
