@@ -53,18 +53,24 @@ impl Written {
     pub fn line(&self) -> String {
         let n = self.names.len();
         let all: Vec<String> = self.names.iter().map(|p| p.display().to_string()).collect();
-        // the name without its trailing digits, and its extension
-        let series = |s: &str| -> Option<(String, String)> {
+        // the name without its trailing digits, its extension, and the number
+        let series = |s: &str| -> Option<(String, String, u64)> {
             let (stem, ext) = s.rsplit_once('.')?;
             let base = stem.trim_end_matches(|c: char| c.is_ascii_digit());
-            (base.len() < stem.len()).then(|| (base.to_string(), ext.to_string()))
+            let number = stem[base.len()..].parse().ok()?;
+            Some((base.to_string(), ext.to_string(), number))
         };
         let mut names = Vec::new();
         let mut i = 0;
         while i < all.len() {
             let mut j = i + 1;
-            if let Some(key) = series(&all[i]) {
-                while j < all.len() && series(&all[j]).as_ref() == Some(&key) {
+            if let Some((base, ext, mut number)) = series(&all[i]) {
+                // consecutive numbers only: fig19, fig21 are not a run
+                while let Some((b, e, n)) = all.get(j).and_then(|s| series(s)) {
+                    if b != base || e != ext || n != number + 1 {
+                        break;
+                    }
+                    number = n;
                     j += 1;
                 }
             }
@@ -501,14 +507,14 @@ mod tests {
         // a numbered series of more than three is told by its ends; three are listed
         let mut names: Vec<PathBuf> = (0..53).map(|k| PathBuf::from(format!("s_2_{k:04}.vtu"))).collect();
         names.push("s_2.pvd".into());
-        names.extend(["t_1.svg", "t_2.svg", "t_3.svg"].map(PathBuf::from));
+        names.extend(["t_1.svg", "t_2.svg", "t_3.svg", "f19.svg", "f21.svg", "f23.svg", "f24.svg"].map(PathBuf::from));
         let series = Written {
             dir: PathBuf::from("o"),
             names,
         };
         assert_eq!(
             series.line(),
-            "wrote 57 files to o: s_2_0000.vtu … s_2_0052.vtu (53 files), s_2.pvd, t_1.svg, t_2.svg, t_3.svg"
+            "wrote 61 files to o: s_2_0000.vtu … s_2_0052.vtu (53 files), s_2.pvd, t_1.svg, t_2.svg, t_3.svg, f19.svg, f21.svg, f23.svg, f24.svg"
         );
     }
 

@@ -42,6 +42,8 @@ struct ReproduceOut<'a> {
     creep_table: TableOut<'a>,
     /// Examples #1 and #2 by finite elements
     finite_elements: [crate::commands::fem::FemOut; 2],
+    /// Example #3 by finite elements, per creepage
+    finite_element_rolling: Vec<crate::commands::fem_rolling::RollingOut>,
 }
 
 /// The creep-table section's numbers: each sweep's abscissa and, per
@@ -155,8 +157,9 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
         crate::commands::reproduce_table::compute(&f7_case).context("the creep table against the exact theory")?;
     bar.inc(1);
 
-    bar.set_message("Examples #1 and #2 by finite elements");
-    let fem_results = crate::commands::reproduce_fem::compute().context("Examples #1 and #2 by finite elements")?;
+    bar.set_message("Examples #1, #2 and #3 by finite elements");
+    let fem_results =
+        crate::commands::reproduce_fem::compute().context("Examples #1, #2 and #3 by finite elements")?;
     bar.inc(1);
 
     bar.set_message("writing the report");
@@ -173,6 +176,8 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     let exact_out = crate::commands::reproduce_exact::sections(&exact, &f7_case, &f7, &mut report, &mut files)?;
     crate::commands::reproduce_fem::section(&fem_results, &mut report, &mut files)
         .context("Examples #1 and #2 by finite elements")?;
+    crate::commands::reproduce_fem::rolling_section(&fem_results, &mut report, &mut files)
+        .context("Example #3 by finite elements")?;
     let curving =
         crate::commands::reproduce_curving::section(&mut report, &mut files).context("section 5.4, steady curving")?;
     crate::commands::reproduce_patches::section(&patch_runs, &mut report, &mut files)
@@ -209,6 +214,7 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
             curving_patches: &patch_runs,
             creep_table: table_out(&table_results),
             finite_elements: crate::commands::reproduce_fem::summaries(&fem_results),
+            finite_element_rolling: crate::commands::reproduce_fem::rolling_summary(&fem_results),
         };
         say(serde_json::to_string_pretty(&o)?);
     } else {
@@ -506,7 +512,7 @@ fn figure7_section(
     ]);
     report.table(&["model at ξ = 0.001", "F/(μN)"], &table);
     report.para(&format!(
-        "At ξ = {xi} the linear theory gives F/(μN) = {linear:.4}, {:.0} % above the exact theory's {exact_value:.4}: at this creepage the contact is already in partial slip, which the linear theory ignores; the saturating models lie within a few per cent of the exact value. The thesis' finite-element model reached 0.0371 and 0.2500 for stiffness in stick 1e7 and 1e8 and did not converge above: the penalty compliance in stick made it too soft. (The thesis calls these \"normalized creep force\" without defining the normalisation; F/(μN) is our reading, and the linear value they are measured against is what its text calls \"the creep force predicted by Kalker's theory\".) A finite-element model, which wheelrail does not have yet, must land on the exact theory instead.",
+        "At ξ = {xi} the linear theory gives F/(μN) = {linear:.4}, {:.0} % above the exact theory's {exact_value:.4}: at this creepage the contact is already in partial slip, which the linear theory ignores; the saturating models lie within a few per cent of the exact value. The thesis' finite-element model reached 0.0371 and 0.2500 for stiffness in stick 1e7 and 1e8 and did not converge above: the penalty compliance in stick made it too soft. (The thesis calls these \"normalized creep force\" without defining the normalisation; F/(μN) is our reading, and the linear value they are measured against is what its text calls \"the creep force predicted by Kalker's theory\".) wheelrail's finite-element bodies with exact stick land on the exact theory instead (section \"Example #3 by finite elements\").",
         100.0 * (linear / exact_value - 1.0)
     ));
     Ok(rows)
@@ -515,7 +521,8 @@ fn figure7_section(
 fn later_section(report: &mut Report) {
     report.heading("Not yet reproduced");
     report.list(&[
-        "Example #3 (rolling contact with creepage, Figures 23–24, Table 1): needs finite-element rolling contact, which wheelrail does not have yet (its static finite elements are above); Kalker's exact theory gives the reference values (section \"The creep-force models against Kalker's exact theory\" above). The thesis' own finite-element results of Examples #1 and #2 (Figures 19, 21) and CONWHEEL's Example #2 solution are not available as numbers, so those figures compare ours with exact Hertz and the half-space only.".into(),
+        "The thesis' own finite-element results of Examples #1 to #3 (Figures 19, 21, 23, 24) and CONWHEEL's Example #2 solution are not available as numbers (only Table 1 is), so those figures compare ours with exact Hertz and the half-space only.".into(),
+        "Finite-element creep forces inside the curving solution (the thesis' §6.1 end state): not yet; the curving sections above use the half-space models.".into(),
         "Steady curving, thesis §5.4, Figures 27–32: the thesis' profile pair (CNA 33-inch wheel on AREA 132-lb rail) is not available, so the curves above (a substitute North American pair) compare in their trends, not their numbers; case 1 runs on R = 762 m (2500 ft), an input changed on purpose, because our pair flanges on the thesis' 349 m (1145 ft).".into(),
     ]);
 }

@@ -2,23 +2,28 @@
 //! (§4.4, §4.5; Figures 19 and 21) by the finite-element wheel and rail,
 //! beside exact Hertz and the half-space exact solution of the same gap on
 //! the same grid (`wheelrail fem`, examples/thesis_ex1_fem.toml and
-//! thesis_ex2_fem.toml).
+//! thesis_ex2_fem.toml); and Example #3 (§4.6; Figures 23, 24, Table 1),
+//! the same bodies rolled with creepage (examples/thesis_ex3_fem_rolling.toml).
 
 use crate::case::CaseFile;
 use crate::commands::fem::{self, FemCase, FemOut, FemRun};
+use crate::commands::fem_rolling::{self, RollingOut, RollingRun, LBF_PER_CUBIC_INCH};
 use crate::output::Outputs;
 use crate::report::{self, Comparison, Report, Unit};
+use crate::commands::contact;
 use crate::thesis;
 use anyhow::{Context, Result};
 use std::path::Path;
 
 const EX1_FEM_CASE: &str = include_str!("../../../../examples/thesis_ex1_fem.toml");
 const EX2_FEM_CASE: &str = include_str!("../../../../examples/thesis_ex2_fem.toml");
+const EX3_FEM_CASE: &str = include_str!("../../../../examples/thesis_ex3_fem_rolling.toml");
 
 /// The two solved FE examples.
 pub struct FemResults {
     pub ex1: (FemCase, FemRun),
     pub ex2: (FemCase, FemRun),
+    pub ex3: (FemCase, FemRun),
 }
 
 fn one(text: &str, name: &str) -> Result<(FemCase, FemRun)> {
@@ -33,12 +38,142 @@ pub fn compute() -> Result<FemResults> {
     Ok(FemResults {
         ex1: one(EX1_FEM_CASE, "examples/thesis_ex1_fem.toml")?,
         ex2: one(EX2_FEM_CASE, "examples/thesis_ex2_fem.toml")?,
+        ex3: one(EX3_FEM_CASE, "examples/thesis_ex3_fem_rolling.toml")?,
     })
 }
 
 /// The numbers of both, for `reproduce --json`.
 pub fn summaries(r: &FemResults) -> [FemOut; 2] {
     [fem::summary(&r.ex1.0, &r.ex1.1), fem::summary(&r.ex2.0, &r.ex2.1)]
+}
+
+/// Example #3's numbers per creepage, for `reproduce --json`.
+pub fn rolling_summary(r: &FemResults) -> Vec<RollingOut> {
+    fem_rolling::summary(&r.ex3.1.fe, &r.ex3.1.rolling)
+}
+
+/// The run of Example #3 at creepage ξ.
+fn at_xi(runs: &[RollingRun], xi: f64) -> Result<&RollingRun> {
+    runs.iter()
+        .find(|r| r.creepage.xi == xi)
+        .with_context(|| format!("examples/thesis_ex3_fem_rolling.toml has no run at ξ = {xi}"))
+}
+
+/// The rolling section: Example #3, Figures 23 and 24, Table 1.
+pub fn rolling_section(r: &FemResults, report: &mut Report, files: &mut Outputs) -> Result<()> {
+    let run = &r.ex3.1;
+    let runs = &run.rolling;
+    let small = at_xi(runs, thesis::TABLE1_CREEPAGE)?;
+    let large = at_xi(runs, 0.01)?;
+    let mu_n = small.friction * small.steady.normal.load;
+    let g = run.fe.grid;
+    let kalker = {
+        let case = &r.ex3.0.contact;
+        let nu = case.materials.combined_poisson_ratio();
+        let hertz = match &case.gap {
+            contact::GapKind::Hertz { solution, .. } => solution,
+            _ => anyhow::bail!("Example #3 is a Hertz gap"),
+        };
+        let k = wheelrail_contact::kalker::KalkerCoefficients::from_semi_axes(hertz.a, hertz.b, nu)?;
+        case.materials.combined_shear_modulus() * hertz.a * hertz.b * k.c11 * thesis::TABLE1_CREEPAGE / mu_n
+    };
+    report.heading("Example #3 by finite elements: rolling with creepage (thesis §4.6, Figures 23–24, Table 1)");
+    report.para(&format!(
+        "The thesis' rolling analysis, which failed: the Example #1 cylinders pressed by P = 3500 lbf and rolled with longitudinal creepage ζ = 0.01 and 0.001, μ = {mu}. Its ABAQUS model transmitted shear through interface elements with a penalty \"stiffness in stick\" (SIS) and reached only 0.0371 and 0.25 of μN at ζ = 0.001 (SIS 1e7 and 1e8; no convergence at 5e8), below Kalker's theory. Here the same finite-element bodies ({dof} DOF, {nx}×{ny} grid) are condensed onto the contact grid, and the exact solver's steady rolling enforces stick exactly (no interface elements, no penalty), with the bodies' normal–tangential coupling by an outer iteration; the wheel is also rolled from rest in increments of one cell ({dx:.3} mm; the thesis' increment was 0.05 in = 1.27 mm), its state carried from increment to increment (the thesis' RBC), until the force is steady. The penalty is an option: the thesis' SIS values, converted from lbf/in³, put in series with the bodies (docs/fem.md, \"Rolling\").",
+        mu = small.friction,
+        dof = run.fe.n_dof(),
+        nx = g.nx,
+        ny = g.ny,
+        dx = g.dx * 1e3,
+    ));
+    let hs_src = format!("Kalker's exact half-space theory, same grid ({}×{}) and μ", g.nx, g.ny);
+    let fe_small = small.steady.tangential.fx / mu_n;
+    let hs_small = small.halfspace.fx / mu_n;
+    let end_small = small
+        .history
+        .as_ref()
+        .and_then(|h| h.states.last())
+        .map_or(f64::NAN, |s| s.solution.tangential.fx / mu_n);
+    let rows = vec![
+        Comparison::new("Example #3, ζ = 0.001: steady Fx/μN, finite elements with exact stick (thesis: ABAQUS, SIS 1e8)", Unit::NONE, fe_small.abs())
+            .thesis(thesis::TABLE1_FE_NORMALISED[1].1)
+            .reference(hs_small.abs(), hs_src.clone()),
+        Comparison::new("Example #3, ζ = 0.001: Fx/μN at the end of rolling from rest", Unit::NONE, end_small.abs())
+            .reference(fe_small.abs(), "the steady solution of the same FE model (a second method)"),
+        Comparison::new("Example #3, ζ = 0.01: steady Fx/μN, finite elements", Unit::NONE, (large.steady.tangential.fx / mu_n).abs())
+            .reference(1.0, "full slip: μN (Coulomb)"),
+    ];
+    report.comparisons(&rows);
+    let mut table = Vec::new();
+    for (sis, value) in thesis::TABLE1_FE_NORMALISED.iter() {
+        let ours = small.penalties.iter().find(|p| (p.stiffness / LBF_PER_CUBIC_INCH / sis - 1.0).abs() < 1e-9);
+        table.push(vec![
+            format!("{sis:.0e}"),
+            format!("{value:.4}"),
+            ours.map_or("—".into(), |p| format!("{:.4}", (p.solution.tangential.fx / mu_n).abs())),
+        ]);
+    }
+    let ours_5e8 = small
+        .penalties
+        .iter()
+        .find(|p| (p.stiffness / LBF_PER_CUBIC_INCH / 5e8 - 1.0).abs() < 1e-9);
+    table.push(vec![
+        "5e8".into(),
+        "no convergence".into(),
+        ours_5e8.map_or("—".into(), |p| format!("{:.4}", (p.solution.tangential.fx / mu_n).abs())),
+    ]);
+    table.push(vec![
+        "∞: exact stick, no penalty".into(),
+        "—".into(),
+        format!(
+            "{:.4} (half-space, same grid: {:.4}; Kalker's linear theory: {:.4})",
+            fe_small.abs(),
+            hs_small.abs(),
+            kalker
+        ),
+    ]);
+    report.table(
+        &["SIS [lbf/in³]", "thesis (ABAQUS), F/(μN)", "ours: FE bodies + the same penalty, F/(μN)"],
+        &table,
+    );
+    report.shows(&format!(
+        "with stick enforced exactly, the finite-element creep force at ζ = 0.001 is {fe:.4} μN, {d} from the half-space exact theory on the same grid ({hs:.4} μN); the thesis' penalty values, put in series with our bodies, give {p7} and {p8} μN against its 0.0371 and 0.25: the under-prediction of Table 1 is the penalty's compliance, reproduced, and it goes when the penalty goes. Our solver converges at every SIS, 5e8 included ({p5} μN): the penalty here is a compliance in series, which only makes the tangential problem better conditioned; ABAQUS's non-convergence came from the penalty stiffness entering its global stiffness, whose conditioning worsens as the SIS grows.",
+        fe = fe_small.abs(),
+        d = report::percent(fe_small / hs_small - 1.0),
+        hs = hs_small.abs(),
+        p7 = small.penalties.first().map_or("—".into(), |p| format!("{:.4}", (p.solution.tangential.fx / mu_n).abs())),
+        p8 = small.penalties.get(1).map_or("—".into(), |p| format!("{:.4}", (p.solution.tangential.fx / mu_n).abs())),
+        p5 = ours_5e8.map_or("—".into(), |p| format!("{:.4}", (p.solution.tangential.fx / mu_n).abs())),
+    ));
+    for (name, run, what, caption) in [
+        (
+            "fem_figure23.svg",
+            large,
+            "Example #3, ζ = 0.01: rolling from rest on the finite-element bodies (thesis Figure 23)",
+            "Analogue of the thesis' Figure 23: the creep force against the distance rolled at the large creepage ζ = 0.01, increments of one cell from the pressed state; the force reaches the adhesion limit μN within a few increments (the thesis: \"within two steps\" of 0.05 in). The dashed line is the half-space's steady value.",
+        ),
+        (
+            "fem_figure24.svg",
+            small,
+            "Example #3, ζ = 0.001: rolling from rest on the finite-element bodies (thesis Figure 24)",
+            "Analogue of the thesis' Figure 24: at ζ = 0.001 the force rises over about two patch lengths and settles on the steady value, which here lies on the half-space exact theory's (dashed), not below it as the thesis' did. `wheelrail fem examples/thesis_ex3_fem_rolling.toml` writes the contact surface per increment as a ParaView time series (surface_2.pvd: pressure, traction, slip, stick/slip state).",
+        ),
+    ] {
+        let svg = fem_rolling::history_svg(std::slice::from_ref(run), what)?
+            .context("Example #3 rolls from rest (transient = true)")?;
+        files.add(name, svg);
+        report.figure(name, caption);
+    }
+    let thesis_points: Vec<(f64, f64)> = thesis::TABLE1_FE_NORMALISED.to_vec();
+    if let Some(svg) = fem_rolling::penalty_svg(
+        std::slice::from_ref(small),
+        "Example #3, ζ = 0.001: the penalty stiffness in stick against exact stick (thesis Table 1)",
+        &thesis_points,
+    )? {
+        files.add("fem_table1.svg", svg);
+        report.figure("fem_table1.svg", "The thesis' Table 1 as a plot: the steady creep force at ζ = 0.001 against the stiffness in stick, the thesis' ABAQUS values (dots) beside our finite-element bodies with the same penalty in series (dots) and with exact stick (dashed). The penalty's curve approaches exact stick only well beyond the SIS at which ABAQUS stopped converging.");
+    }
+    Ok(())
 }
 
 /// The report section.
