@@ -102,7 +102,7 @@ pub enum KalkerError {
 }
 
 /// Why a creep-force model could not be evaluated.
-#[derive(Clone, Copy, Debug, PartialEq, Error)]
+#[derive(Clone, Debug, PartialEq, Error)]
 pub enum CreepError {
     /// Kalker's coefficients could not be evaluated for the patch.
     #[error(transparent)]
@@ -152,6 +152,15 @@ pub enum CreepError {
     /// contact at the grid edge, ...), with its own numbers.
     #[error("exact theory: {0}")]
     Exact(#[from] crate::exact::ExactError),
+    /// A model outside this crate (the finite-element bodies of
+    /// `wheelrail-fem`) failed, with its message.
+    #[error("{model}: {message}")]
+    External {
+        /// the model
+        model: &'static str,
+        /// what failed, in the model's words
+        message: String,
+    },
     /// The `table` model was asked for a point outside its table.
     #[error("{quantity} = {value:.5} is outside the creep table ({count} tabulated, {min:.5} … {max:.5}); build a table that covers it (wheelrail table build) or use the model it was built from")]
     TableRange {

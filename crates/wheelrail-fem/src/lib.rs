@@ -19,6 +19,7 @@
 //! | [`solve`] | sparse Cholesky (AMD or METIS), static solves, reactions |
 //! | [`stress`] | Gauss-point and nodal stresses, von Mises, principal stresses |
 //! | [`condense`] | the bodies' flexibility on the contact grid: the FE compliance of the exact solver |
+//! | [`creep`] | `fem` as a creep-force model of a Hertz ellipse (the crossed bodies of its curvatures), for tables and curving |
 //! | [`cache`] | built FE contact models kept per mesh and contact location |
 //! | [`model`] | the FE contact model: both bodies meshed, factorised and condensed (by translation along x) into the exact solver's compliance; recovery of the fields |
 //! | [`rolling`] | steady and transient rolling with creepage on the FE compliance (exact stick, or the thesis' penalty), the reaction check |
@@ -33,6 +34,7 @@ pub mod assembly;
 pub mod cache;
 pub mod condense;
 pub mod constraint;
+pub mod creep;
 pub mod element;
 pub mod error;
 pub mod load;

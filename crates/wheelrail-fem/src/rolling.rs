@@ -44,7 +44,7 @@ use wheelrail_contact::creep::Creepage;
 use wheelrail_contact::exact::coupled::CoupledSolution;
 use wheelrail_contact::exact::tangential::TangentialProblem;
 use wheelrail_contact::exact::transient::{self, RollingState, TransientOptions};
-use wheelrail_contact::exact::{solve_coupled, Compliance, ExactError, NormalTarget, Penalised};
+use wheelrail_contact::exact::{solve_coupled, Compliance, DenseCompliance, ExactError, NormalTarget, Penalised};
 
 /// The contact data of a rolling run: gap, load, friction, and the
 /// optional penalty.
@@ -91,15 +91,15 @@ pub struct TransientHistory {
     pub last_change: f64,
 }
 
-/// Runs `f` with the FE compliance, penalised if `penalty` is given.
+/// Runs `f` with the compliance, penalised if `penalty` is given.
 fn with_operator<R>(
-    fe: &FeContact,
+    compliance: &DenseCompliance,
     penalty: Option<f64>,
     f: impl FnOnce(&dyn Compliance) -> Result<R, ExactError>,
 ) -> Result<R, ExactError> {
     match penalty {
-        Some(k) => f(&Penalised::new(&fe.compliance, k)?),
-        None => f(&fe.compliance),
+        Some(k) => f(&Penalised::new(compliance, k)?),
+        None => f(compliance),
     }
 }
 
@@ -113,7 +113,21 @@ pub fn steady(
     creepage: Creepage,
     options: &TransientOptions,
 ) -> Result<CoupledSolution, ExactError> {
-    with_operator(fe, contact.penalty, |op| {
+    steady_on(&fe.compliance, contact, creepage, options)
+}
+
+/// [`steady`] on the condensed compliance alone (the FE model's
+/// factors dropped: what a creep-force model keeps per patch).
+///
+/// # Errors
+/// As [`steady`].
+pub fn steady_on(
+    compliance: &DenseCompliance,
+    contact: &RollingContact,
+    creepage: Creepage,
+    options: &TransientOptions,
+) -> Result<CoupledSolution, ExactError> {
+    with_operator(compliance, contact.penalty, |op| {
         solve_coupled(
             op,
             contact.gap,
@@ -144,7 +158,7 @@ pub fn transient(
 ) -> Result<TransientHistory, ExactError> {
     let target = NormalTarget::Load(contact.load);
     let mu_n = contact.friction * contact.load;
-    with_operator(fe, contact.penalty, |op| {
+    with_operator(&fe.compliance, contact.penalty, |op| {
         let mut states = vec![transient::start(op, contact.gap, target, contact.friction, options)?];
         let mut last_change = f64::INFINITY;
         for n in 1..=stop.max_increments {

@@ -507,7 +507,12 @@ mod tests {
         // a numbered series of more than three is told by its ends; three are listed
         let mut names: Vec<PathBuf> = (0..53).map(|k| PathBuf::from(format!("s_2_{k:04}.vtu"))).collect();
         names.push("s_2.pvd".into());
-        names.extend(["t_1.svg", "t_2.svg", "t_3.svg", "f19.svg", "f21.svg", "f23.svg", "f24.svg"].map(PathBuf::from));
+        names.extend(
+            [
+                "t_1.svg", "t_2.svg", "t_3.svg", "f19.svg", "f21.svg", "f23.svg", "f24.svg",
+            ]
+            .map(PathBuf::from),
+        );
         let series = Written {
             dir: PathBuf::from("o"),
             names,

@@ -155,6 +155,7 @@ fn shipped_curving_examples_run_and_have_the_specified_keys() {
         ("thesis_curving_speed.toml", &thesis),
         ("thesis_curving_radius.toml", &thesis),
         ("mbench_curving.toml", &mbench),
+        ("mbench_curving_fem.toml", &mbench),
     ] {
         let out = d.join(name);
         let path = repo().join("examples").join(name);
@@ -815,4 +816,71 @@ fn operating_points_outside_the_model_are_refused() {
         assert!(!out.exists(), "{file}: nothing may be written");
     }
     std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// curving_on_fem_creep_forces_against_the_exact_theory
+///
+/// Source: a second creep model on the same sweep: the shipped table of
+/// Kalker's exact theory (validated within 1 % of μN of the exact theory,
+/// docs/contact.md §12) against the shipped table of the finite-element
+/// bodies (`examples/mbench_curving_fem.toml`). The FE bodies' creep
+/// forces differ from the half-space's by about a per cent (the finite
+/// blocks, docs/fem.md; `wheelrail-fem/tests/fe_creep.rs`), so the curving
+/// solutions may differ by a few per cent, not more.
+/// Goal: every point converges with both; x and the yaw within 5 % of
+/// their largest magnitude over the sweep (the yaw passes through a
+/// minimum of 0.05 mrad between the tread and the flange regimes, where a
+/// per-point ratio says nothing), and every contact's N within 2 % of the
+/// largest N of the point.
+#[test]
+fn curving_on_fem_creep_forces_against_the_exact_theory() {
+    let d = tmp("fem-vs-exact");
+    let fem_case = repo().join("examples/mbench_curving_fem.toml");
+    let text = std::fs::read_to_string(&fem_case)
+        .unwrap()
+        .replace("file = \"../data/tables/fem_hertz.wrct\"", "")
+        .replace("[curving.table]", "");
+    // built-in profiles (S1002, UIC60): the copy may live anywhere
+    let exact_case = d.join("mbench_curving_exact_table.toml");
+    std::fs::create_dir_all(&d).unwrap();
+    std::fs::write(&exact_case, text).unwrap();
+    let solve = |case: &Path, name: &str| {
+        json(&run(&[
+            "curve",
+            case.to_str().unwrap(),
+            "--json",
+            "--out",
+            d.join(name).to_str().unwrap(),
+        ]))
+    };
+    let fem = solve(&fem_case, "fem");
+    let exact = solve(&exact_case, "exact");
+    let (fem, exact) = (fem.as_array().unwrap(), exact.as_array().unwrap());
+    assert_eq!(fem.len(), exact.len());
+    let g = |p: &serde_json::Value, k: &str| p[k].as_f64().unwrap();
+    let largest = |k: &str| exact.iter().map(|p| g(p, k).abs()).fold(0.0, f64::max);
+    let (x_max, yaw_max) = (largest("x"), largest("yaw"));
+    let mut worst = [0.0f64; 3];
+    for (f, e) in fem.iter().zip(exact) {
+        assert_eq!(f["converged"], true, "fem: {}", f["reason"]);
+        assert_eq!(e["converged"], true, "exact: {}", e["reason"]);
+        worst[0] = worst[0].max((g(f, "x") - g(e, "x")).abs() / x_max);
+        worst[1] = worst[1].max((g(f, "yaw") - g(e, "yaw")).abs() / yaw_max);
+        let (fc, ec) = (f["contacts"].as_array().unwrap(), e["contacts"].as_array().unwrap());
+        if fc.len() == ec.len() {
+            let n_max = ec.iter().map(|c| c["n"].as_f64().unwrap()).fold(0.0, f64::max);
+            for (a, b) in fc.iter().zip(ec) {
+                worst[2] = worst[2].max((a["n"].as_f64().unwrap() - b["n"].as_f64().unwrap()).abs() / n_max);
+            }
+        }
+    }
+    eprintln!(
+        "fem table vs exact table: x {:.2} %, yaw {:.2} %, N {:.2} %",
+        100.0 * worst[0],
+        100.0 * worst[1],
+        100.0 * worst[2]
+    );
+    assert!(worst[0] <= 0.05 && worst[1] <= 0.05, "{worst:?}");
+    assert!(worst[2] <= 0.02, "{worst:?}");
+    let _ = std::fs::remove_dir_all(&d);
 }

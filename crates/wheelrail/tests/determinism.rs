@@ -332,3 +332,34 @@ depth_in_semi_axes = 3
     );
     same_json_across_threads("fem", &repo(), &case_args(&["fem"], &case));
 }
+
+#[test]
+fn fem_rolling_is_deterministic() {
+    // the same small Example #1 rolled (steady, from rest for up to 12
+    // increments, one penalty run): the rolling solvers' warm starts and
+    // the coupled iteration must not depend on the thread count
+    let d = tmp("determ", "fem-rolling-case");
+    let case = write(
+        &d,
+        "ex3_fem.toml",
+        &format!(
+            "{MATERIALS_HERTZ}
+[contact]
+gap = \"hertz\"
+problem = \"rolling\"
+friction = 0.65
+xi = 0.001
+[contact.grid]
+nx = 6
+ny = 6
+margin = 0.5
+[fem]
+depth_in_semi_axes = 3
+[fem.rolling]
+max_increments = 12
+stiffness_in_stick = [\"1e8 lbf/in^3\"]
+"
+        ),
+    );
+    same_json_across_threads("fem-rolling", &repo(), &case_args(&["fem"], &case));
+}

@@ -121,7 +121,7 @@ struct GeometrySummary {
 
 pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     let dir = out.unwrap_or_else(|| PathBuf::from("out/report"));
-    let steps = 8;
+    let steps = 9;
     let bar = ProgressBar::new(steps)
         .with_style(ProgressStyle::with_template("{spinner} [{pos}/{len}] {msg}").expect("static template"));
 
@@ -158,8 +158,12 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     bar.inc(1);
 
     bar.set_message("Examples #1, #2 and #3 by finite elements");
-    let fem_results =
-        crate::commands::reproduce_fem::compute().context("Examples #1, #2 and #3 by finite elements")?;
+    let fem_results = crate::commands::reproduce_fem::compute().context("Examples #1, #2 and #3 by finite elements")?;
+    bar.inc(1);
+
+    bar.set_message("curving on finite-element creep forces");
+    let fem_curving =
+        crate::commands::reproduce_fem::curving_compute().context("curving on finite-element creep forces")?;
     bar.inc(1);
 
     bar.set_message("writing the report");
@@ -184,6 +188,8 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
         .context("curving on the profiles' contact patches")?;
     crate::commands::reproduce_table::section(&table_results, &mut report, &mut files)
         .context("the creep table against the exact theory")?;
+    crate::commands::reproduce_fem::curving_section(&fem_curving, &table_results, &mut report, &mut files)
+        .context("curving on finite-element creep forces")?;
     later_section(&mut report);
     let html = report.html(
         "wheelrail: the examples of Moas (1987), reproduced",

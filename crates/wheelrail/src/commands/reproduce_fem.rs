@@ -6,14 +6,23 @@
 //! the same bodies rolled with creepage (examples/thesis_ex3_fem_rolling.toml).
 
 use crate::case::CaseFile;
+use crate::commands::contact;
+use crate::commands::curve::PointOut;
 use crate::commands::fem::{self, FemCase, FemOut, FemRun};
 use crate::commands::fem_rolling::{self, RollingOut, RollingRun, LBF_PER_CUBIC_INCH};
+use crate::commands::reproduce_patches::{curve_of, wheel_sum};
+use crate::commands::reproduce_table::{self, CurveRun, TableResults};
 use crate::output::Outputs;
+use crate::plot::{stacked_svg, Panel, Series};
 use crate::report::{self, Comparison, Report, Unit};
-use crate::commands::contact;
 use crate::thesis;
-use anyhow::{Context, Result};
-use std::path::Path;
+use anyhow::{anyhow, Context, Result};
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, OnceLock};
+use wheelrail_contact::creep::table::{format, CreepTable};
+use wheelrail_contact::creep::{ExactSpec, ModelSpec, Table};
+use wheelrail_contact::exact::model::ExactGrid;
+use wheelrail_geometry::Side;
 
 const EX1_FEM_CASE: &str = include_str!("../../../../examples/thesis_ex1_fem.toml");
 const EX2_FEM_CASE: &str = include_str!("../../../../examples/thesis_ex2_fem.toml");
@@ -95,22 +104,42 @@ pub fn rolling_section(r: &FemResults, report: &mut Report, files: &mut Outputs)
         .and_then(|h| h.states.last())
         .map_or(f64::NAN, |s| s.solution.tangential.fx / mu_n);
     let rows = vec![
-        Comparison::new("Example #3, ζ = 0.001: steady Fx/μN, finite elements with exact stick (thesis: ABAQUS, SIS 1e8)", Unit::NONE, fe_small.abs())
-            .thesis(thesis::TABLE1_FE_NORMALISED[1].1)
-            .reference(hs_small.abs(), hs_src.clone()),
-        Comparison::new("Example #3, ζ = 0.001: Fx/μN at the end of rolling from rest", Unit::NONE, end_small.abs())
-            .reference(fe_small.abs(), "the steady solution of the same FE model (a second method)"),
-        Comparison::new("Example #3, ζ = 0.01: steady Fx/μN, finite elements", Unit::NONE, (large.steady.tangential.fx / mu_n).abs())
-            .reference(1.0, "full slip: μN (Coulomb)"),
+        Comparison::new(
+            "Example #3, ζ = 0.001: steady Fx/μN, finite elements with exact stick (thesis: ABAQUS, SIS 1e8)",
+            Unit::NONE,
+            fe_small.abs(),
+        )
+        .thesis(thesis::TABLE1_FE_NORMALISED[1].1)
+        .reference(hs_small.abs(), hs_src.clone()),
+        Comparison::new(
+            "Example #3, ζ = 0.001: Fx/μN at the end of rolling from rest",
+            Unit::NONE,
+            end_small.abs(),
+        )
+        .reference(
+            fe_small.abs(),
+            "the steady solution of the same FE model (a second method)",
+        ),
+        Comparison::new(
+            "Example #3, ζ = 0.01: steady Fx/μN, finite elements",
+            Unit::NONE,
+            (large.steady.tangential.fx / mu_n).abs(),
+        )
+        .reference(1.0, "full slip: μN (Coulomb)"),
     ];
     report.comparisons(&rows);
     let mut table = Vec::new();
     for (sis, value) in thesis::TABLE1_FE_NORMALISED.iter() {
-        let ours = small.penalties.iter().find(|p| (p.stiffness / LBF_PER_CUBIC_INCH / sis - 1.0).abs() < 1e-9);
+        let ours = small
+            .penalties
+            .iter()
+            .find(|p| (p.stiffness / LBF_PER_CUBIC_INCH / sis - 1.0).abs() < 1e-9);
         table.push(vec![
             format!("{sis:.0e}"),
             format!("{value:.4}"),
-            ours.map_or("—".into(), |p| format!("{:.4}", (p.solution.tangential.fx / mu_n).abs())),
+            ours.map_or("—".into(), |p| {
+                format!("{:.4}", (p.solution.tangential.fx / mu_n).abs())
+            }),
         ]);
     }
     let ours_5e8 = small
@@ -120,7 +149,9 @@ pub fn rolling_section(r: &FemResults, report: &mut Report, files: &mut Outputs)
     table.push(vec![
         "5e8".into(),
         "no convergence".into(),
-        ours_5e8.map_or("—".into(), |p| format!("{:.4}", (p.solution.tangential.fx / mu_n).abs())),
+        ours_5e8.map_or("—".into(), |p| {
+            format!("{:.4}", (p.solution.tangential.fx / mu_n).abs())
+        }),
     ]);
     table.push(vec![
         "∞: exact stick, no penalty".into(),
@@ -133,7 +164,11 @@ pub fn rolling_section(r: &FemResults, report: &mut Report, files: &mut Outputs)
         ),
     ]);
     report.table(
-        &["SIS [lbf/in³]", "thesis (ABAQUS), F/(μN)", "ours: FE bodies + the same penalty, F/(μN)"],
+        &[
+            "SIS [lbf/in³]",
+            "thesis (ABAQUS), F/(μN)",
+            "ours: FE bodies + the same penalty, F/(μN)",
+        ],
         &table,
     );
     report.shows(&format!(
@@ -248,5 +283,265 @@ pub fn section(r: &FemResults, report: &mut Report, files: &mut Outputs) -> Resu
         )?,
     );
     report.figure("fem_figure21.svg", &format!("Analogue of the thesis' Figure 21: the non-Hertzian contact of Example #2 (lateral curvature jumping at y = 0), pressure along x and along y; finite elements ({} DOF, dots) and the half-space exact solution of the same gap on the same grid (line; the thesis compared with CONWHEEL). The patch is shorter on the curved side (y > 0). `wheelrail fem examples/thesis_ex2_fem.toml` writes the bodies' VTK files (displacement, stresses, von Mises) for ParaView.", o2.n_dof));
+    Ok(())
+}
+
+/// The shipped table of the `fem` creep model (data/tables/fem_hertz.wrct,
+/// built by `wheelrail table build data/tables/fem_hertz.toml`; docs/fem.md).
+pub const FEM_TABLE: &[u8] = include_bytes!("../../../../data/tables/fem_hertz.wrct");
+
+/// The shipped FE table, read once.
+pub fn fem_table() -> Result<Arc<CreepTable>> {
+    static TABLE: OnceLock<Arc<CreepTable>> = OnceLock::new();
+    if let Some(t) = TABLE.get() {
+        return Ok(t.clone());
+    }
+    let t = Arc::new(format::from_bytes(FEM_TABLE).map_err(|e| anyhow!("data/tables/fem_hertz.wrct: {e}"))?);
+    Ok(TABLE.get_or_init(|| t).clone())
+}
+
+const THESIS_CURVE_CASE: &str = include_str!("../../../../examples/thesis_curving_speed.toml");
+const THESIS_CURVE_NAME: &str = "thesis_curving_speed.toml";
+
+/// Curving with the FE creep forces (issue #13 item 5).
+pub struct FemCurving {
+    /// the S1002/UIC60 radius sweep of the table section with the FE
+    /// table (its exact and heuristic runs are the table section's)
+    pub mbench_fem: CurveRun,
+    /// the thesis' speed sweep: exact, FE table, heuristic
+    pub thesis: Vec<CurveRun>,
+}
+
+/// Solves the FE-table curving runs.
+pub fn curving_compute() -> Result<FemCurving> {
+    let fem = || -> Result<ModelSpec> { Ok(ModelSpec::Table(Table::new(fem_table()?))) };
+    let mbench = reproduce_table::curve_file()?;
+    let mbench_fem = reproduce_table::curve_run(&mbench, reproduce_table::CURVE_NAME, "fem table", fem()?)?;
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples")
+        .join(THESIS_CURVE_NAME);
+    let thesis_file = CaseFile::from_text(THESIS_CURVE_CASE, &path)?;
+    let mut thesis = Vec::new();
+    for (name, spec) in [
+        (
+            "exact 32×32",
+            ModelSpec::Exact(ExactSpec {
+                grid: ExactGrid { nx: 32, ny: 32 },
+                ..ExactSpec::default()
+            }),
+        ),
+        ("fem table", fem()?),
+        ("heuristic", ModelSpec::Heuristic),
+    ] {
+        thesis.push(reproduce_table::curve_run(&thesis_file, THESIS_CURVE_NAME, name, spec)?);
+    }
+    Ok(FemCurving { mbench_fem, thesis })
+}
+
+/// The worst differences of `run` from `exact` over the points both
+/// solved: |Δx| and |Δθ| of the sweep's largest |x|, |θ| (the yaw passes
+/// near zero, where a per-point ratio says nothing), |ΔN| of the point's
+/// largest N, |ΔFx|, |ΔFy| of μ times it; and the points compared.
+fn differences(run: &CurveRun, exact: &CurveRun, mu: f64) -> ([f64; 4], usize) {
+    let mut worst = [0.0f64; 4];
+    let mut count = 0;
+    let largest = |q: &dyn Fn(&PointOut) -> Option<f64>| {
+        exact
+            .points
+            .iter()
+            .filter(|p| p.converged)
+            .filter_map(q)
+            .fold(0.0f64, |m, v| m.max(v.abs()))
+            .max(1e-300)
+    };
+    let (x_max, yaw_max) = (largest(&|p| p.x), largest(&|p| p.yaw));
+    for (p, e) in run.points.iter().zip(&exact.points) {
+        if !(p.converged && e.converged) || p.contacts.len() != e.contacts.len() {
+            continue;
+        }
+        count += 1;
+        let rel = |a: Option<f64>, b: Option<f64>, scale: f64| match (a, b) {
+            (Some(a), Some(b)) => (a - b).abs() / scale,
+            _ => 0.0,
+        };
+        let n_max = e.contacts.iter().map(|c| c.n).fold(0.0, f64::max).max(1e-300);
+        let dn = p
+            .contacts
+            .iter()
+            .zip(&e.contacts)
+            .map(|(a, b)| (a.n - b.n).abs())
+            .fold(0.0, f64::max);
+        let df = p
+            .contacts
+            .iter()
+            .zip(&e.contacts)
+            .map(|(a, b)| (a.fx - b.fx).abs().max((a.fy - b.fy).abs()))
+            .fold(0.0, f64::max);
+        for (w, v) in worst.iter_mut().zip([
+            rel(p.x, e.x, x_max),
+            rel(p.yaw, e.yaw, yaw_max),
+            dn / n_max,
+            df / (mu * n_max),
+        ]) {
+            *w = w.max(v);
+        }
+    }
+    (worst, count)
+}
+
+/// The FE-curving section (after the table section, whose S1002/UIC60
+/// exact and heuristic runs it compares with).
+pub fn curving_section(fc: &FemCurving, tables: &TableResults, report: &mut Report, files: &mut Outputs) -> Result<()> {
+    let table = fem_table()?;
+    let (lo, hi) = table.ratio_range();
+    let v = &table.provenance.report.validation;
+    report.heading("Finite-element creep forces in curving (thesis §6.1's end state)");
+    report.para(&format!(
+        "The thesis built its curving solver to be fed by finite-element creep forces and could not compute them. Here the `fem` creep model (the crossed finite-element bodies of each Hertz ellipse: a wheel of revolution of radius {r} m on an extruded rail, the lateral curvature shared, 12 × 12 cells, exact stick; docs/fem.md) is tabulated by the creep-table builder over a/b = {lo:.2} … {hi:.2} and ν = {nus:?} (data/tables/fem_hertz.wrct; {nodes} a/b nodes, each one FE model; {points} FE evaluations; off-grid error against the FE model at {vp} random points: {vtext}), and the curving solver runs on the table (`model = \"table\"`, `[curving.table] file`). A curving point then costs microseconds per creep force, where one FE creep force costs milliseconds on a model of seconds. Beside it: Kalker's exact theory on 32 × 32 elements and the thesis' heuristic law. Outside the table's a/b range a point fails with the range named (the thesis case's flange contact, a/b ≈ 24, is not tabulated).",
+        r = wheelrail_fem::creep::TABLE_WHEEL_RADIUS,
+        nus = table.poisson,
+        nodes = table.ratio.len(),
+        points = table.provenance.report.evaluations,
+        vp = v.points,
+        vtext = crate::commands::table::validation_text(v),
+    ));
+    let exact_mb = tables
+        .curving
+        .iter()
+        .find(|r| r.model.starts_with("exact"))
+        .context("the table section's exact curving run")?;
+    let heur_mb = tables
+        .curving
+        .iter()
+        .find(|r| r.model == "heuristic")
+        .context("the table section's heuristic curving run")?;
+    let mut rows = Vec::new();
+    let mut fem_worst = [0.0f64; 4];
+    for (case, mu, runs, exact) in [
+        (
+            "S1002/UIC60 radius sweep (examples/mbench_curving_profiles.toml on Hertz ellipses)",
+            0.3,
+            vec![&fc.mbench_fem, heur_mb],
+            exact_mb,
+        ),
+        (
+            "the thesis' speed sweep (examples/thesis_curving_speed.toml)",
+            0.65,
+            fc.thesis.iter().skip(1).collect::<Vec<_>>(),
+            &fc.thesis[0],
+        ),
+    ] {
+        for run in runs {
+            let (w, n) = differences(run, exact, mu);
+            if run.model == "fem table" {
+                for (a, b) in fem_worst.iter_mut().zip(w) {
+                    *a = a.max(b);
+                }
+            }
+            let failed = run.points.iter().filter(|p| !p.converged).count();
+            rows.push(vec![
+                case.to_string(),
+                run.model.clone(),
+                format!("{n} ({failed} failed)"),
+                format!("{:.2}", 100.0 * w[0]),
+                format!("{:.2}", 100.0 * w[1]),
+                format!("{:.2}", 100.0 * w[2]),
+                format!("{:.2}", 100.0 * w[3]),
+                format!("{:.1} µs", 1e6 * run.seconds),
+            ]);
+        }
+        rows.push(vec![
+            case.to_string(),
+            exact.model.clone(),
+            format!("{}", exact.points.iter().filter(|p| p.converged).count()),
+            "reference".into(),
+            String::new(),
+            String::new(),
+            String::new(),
+            format!("{:.3} s", exact.seconds),
+        ]);
+    }
+    report.table(
+        &[
+            "case",
+            "model",
+            "points compared",
+            "largest |Δx| [% of the sweep's largest x]",
+            "largest |Δθ| [% of the sweep's largest θ]",
+            "largest |ΔN| [% of largest N]",
+            "largest |ΔFx|, |ΔFy| [% of μ · largest N]",
+            "time per point",
+        ],
+        &rows,
+    );
+    report.shows(&format!(
+        "the curving solution on finite-element creep forces lies within {} in shift, {} in yaw, {} in normal and {} (of μN) in creep forces of the exact half-space theory's over both sweeps: the finite bodies change the creep forces by about a per cent (docs/fem.md), and curving follows; the heuristic law's departures are larger. The thesis' intended chain — finite-element creep forces inside the Newton iteration of the curving equations — runs, at the cost of a table built once.",
+        report::percent(fem_worst[0]),
+        report::percent(fem_worst[1]),
+        report::percent(fem_worst[2]),
+        report::percent(fem_worst[3]),
+    ));
+    // the figure: both sweeps, x and θ, the three models
+    let radius_panel = |title: &str, y: &str, q: &dyn Fn(&PointOut) -> f64| Panel {
+        title: title.into(),
+        x_label: "curvature 1000/R [1/km]".into(),
+        y_label: y.into(),
+        series: [exact_mb, &fc.mbench_fem, heur_mb]
+            .iter()
+            .enumerate()
+            .map(|(i, run)| {
+                let pts = curve_of(&run.points, q);
+                if i == 0 {
+                    Series::points(&run.model, pts)
+                } else {
+                    Series::line(&run.model, pts)
+                }
+            })
+            .collect(),
+    };
+    let cd_panel = |title: &str, y: &str, q: &dyn Fn(&PointOut) -> f64| Panel {
+        title: title.into(),
+        x_label: "cant deficiency φ_D [rad]".into(),
+        y_label: y.into(),
+        series: fc
+            .thesis
+            .iter()
+            .enumerate()
+            .map(|(i, run)| {
+                let pts: Vec<(f64, f64)> = run
+                    .points
+                    .iter()
+                    .filter(|p| p.converged)
+                    .map(|p| (p.cant_deficiency, q(p)))
+                    .collect();
+                if i == 0 {
+                    Series::points(&run.model, pts)
+                } else {
+                    Series::line(&run.model, pts)
+                }
+            })
+            .collect(),
+    };
+    let x_mm = |p: &PointOut| p.x.unwrap_or(f64::NAN) * 1e3;
+    let yaw = |p: &PointOut| p.yaw.unwrap_or(f64::NAN) * 1e3;
+    let fy_l = |p: &PointOut| wheel_sum(p, Side::Left, |c| c.fy) * 1e-3;
+    let n_l = |p: &PointOut| wheel_sum(p, Side::Left, |c| c.n) * 1e-3;
+    files.add(
+        "fem_curving.svg",
+        stacked_svg(
+            "Curving on finite-element creep forces (the FE table) against the exact theory and the heuristic law",
+            &[
+                radius_panel("S1002/UIC60: lateral shift x", "x [mm]", &x_mm),
+                radius_panel("S1002/UIC60: yaw θ", "θ [mrad]", &yaw),
+                radius_panel("S1002/UIC60: left (outer) wheel lateral creep force", "Fy [kN]", &fy_l),
+                cd_panel("the thesis' speed sweep: lateral shift x", "x [mm]", &x_mm),
+                cd_panel("the thesis' speed sweep: yaw θ", "θ [mrad]", &yaw),
+                cd_panel("the thesis' speed sweep: left wheel normal force", "N [kN]", &n_l),
+            ],
+            900,
+            220,
+        )?,
+    );
+    report.figure("fem_curving.svg", "Steady curving with finite-element creep forces (the FE table, line), Kalker's exact theory (dots) and the heuristic law (line): the S1002/UIC60 radius sweep against the curvature (top three) and the thesis' speed sweep against the cant deficiency (bottom three).");
     Ok(())
 }

@@ -30,7 +30,7 @@ const GRID: usize = 32;
 const VALIDATION_POINTS: usize = 150;
 
 const CURVE_CASE: &str = include_str!("../../../../examples/mbench_curving_profiles.toml");
-const CURVE_NAME: &str = "mbench_curving_profiles.toml";
+pub const CURVE_NAME: &str = "mbench_curving_profiles.toml";
 
 /// One sweep: per model, (abscissa, Fx/μN, Fy/μN, Mz/(μN c m_fs)).
 pub struct Sweep {
@@ -87,6 +87,33 @@ fn sweep(case: &creep::CreepCase, x: Vec<f64>, creepage: impl Fn(f64) -> Creepag
     Ok(Sweep { x, models: out })
 }
 
+/// The case file of the S1002/UIC60 radius sweep of the curving runs.
+pub fn curve_file() -> Result<CaseFile> {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples")
+        .join(CURVE_NAME);
+    CaseFile::from_text(CURVE_CASE, &path)
+}
+
+/// One curving sweep of `file` on Hertz ellipses with the model `spec`,
+/// timed per point.
+pub fn curve_run(file: &CaseFile, case_name: &str, name: &str, spec: ModelSpec) -> Result<CurveRun> {
+    let mut case = curve::load_case(file)?;
+    case.curving.profile_patches = false;
+    case.curving.model = spec;
+    let prepared = case.prepare().with_context(|| format!("examples/{case_name}"))?;
+    let t = Instant::now();
+    let points: Vec<PointOut> = curve::solve_all(&case, &prepared, &mut |_| {})
+        .iter()
+        .map(|(op, r)| curve::point_out(op, r))
+        .collect();
+    Ok(CurveRun {
+        model: name.into(),
+        seconds: t.elapsed().as_secs_f64() / points.len().max(1) as f64,
+        points,
+    })
+}
+
 /// Solves the sweeps; `f7` is the Figure 7 creep case (Example #1 contact, μ = 0.65).
 pub fn compute(f7: &creep::CreepCase) -> Result<TableResults> {
     let (from, to) = f7.sweep.map(|s| (s.from, s.to)).unwrap_or((0.0, 0.01));
@@ -107,10 +134,7 @@ pub fn compute(f7: &creep::CreepCase) -> Result<TableResults> {
         .map(|k| SPIN_MAX * (k as f64 / (POINTS - 1) as f64).powi(2))
         .collect();
     let spin = sweep(f7, phis, |phi| Creepage::new(0.0, 0.0, phi))?;
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .join(CURVE_NAME);
-    let file = CaseFile::from_text(CURVE_CASE, &path)?;
+    let file = curve_file()?;
     let mut curving = Vec::new();
     for (name, spec) in [
         (
@@ -123,20 +147,7 @@ pub fn compute(f7: &creep::CreepCase) -> Result<TableResults> {
         ("table", ModelSpec::Table(Table::new(shipped()))),
         ("heuristic", ModelSpec::Heuristic),
     ] {
-        let mut case = curve::load_case(&file)?;
-        case.curving.profile_patches = false;
-        case.curving.model = spec;
-        let prepared = case.prepare().with_context(|| format!("examples/{CURVE_NAME}"))?;
-        let t = Instant::now();
-        let points: Vec<PointOut> = curve::solve_all(&case, &prepared, &mut |_| {})
-            .iter()
-            .map(|(op, r)| curve::point_out(op, r))
-            .collect();
-        curving.push(CurveRun {
-            model: name.into(),
-            seconds: t.elapsed().as_secs_f64() / points.len().max(1) as f64,
-            points,
-        });
+        curving.push(curve_run(&file, CURVE_NAME, name, spec)?);
     }
     Ok(TableResults {
         validation,

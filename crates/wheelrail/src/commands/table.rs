@@ -29,6 +29,9 @@ const MAP_S: usize = 12;
 const MAP_DIRECTIONS: usize = 6;
 use wheelrail_contact::creep::table::{format, CreepTable};
 use wheelrail_contact::creep::{ModelKind, ModelSpec};
+use wheelrail_core::fmt::Sig;
+use wheelrail_fem::creep::{FeCreep, FeSource};
+use wheelrail_fem::mesh::Size;
 
 /// `[table]`: what to tabulate and how finely.
 #[derive(Debug, Default, Deserialize)]
@@ -57,14 +60,116 @@ pub struct RawTable {
     pub exact: Option<RawExact>,
     pub fastsim: Option<RawFastsim>,
     pub polach: Option<RawPolach>,
+    /// `[table.fem]`: the finite-element model (`model = "fem"`)
+    pub fem: Option<RawTableFem>,
+}
+
+/// `[table.fem]`: the crossed finite-element bodies of each tabulated
+/// ellipse (`wheelrail_fem::creep`).
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawTableFem {
+    /// cells per side of the contact grid (default 12)
+    pub cells: Option<usize>,
+    /// block half-length in multiples of a (default 3.5)
+    pub half_length_in_a: Option<f64>,
+    /// block half-width in multiples of b (default 4)
+    pub half_width_in_b: Option<f64>,
+    /// block depth in multiples of max(a, b) (default 5)
+    pub depth_in_semi_axes: Option<f64>,
+}
+
+/// The tabulated model: one of the registry's, or the finite elements.
+enum Source {
+    Spec(ModelSpec),
+    Fem(FeCreep),
+}
+
+impl Source {
+    fn name(&self) -> &'static str {
+        match self {
+            Source::Spec(s) => s.name(),
+            Source::Fem(_) => "fem",
+        }
+    }
+
+    /// The builder's point source of the model.
+    fn points(&self) -> Box<dyn PointSource + '_> {
+        match self {
+            Source::Spec(spec) => Box::new(ModelSource { spec: spec.clone() }),
+            Source::Fem(model) => Box::new(FeSource { model: model.clone() }),
+        }
+    }
+}
+
+/// `[table.fem]` as the FE creep model.
+fn fem_model(case: &CaseFile, raw: Option<&RawTableFem>) -> Result<FeCreep> {
+    let d = RawTableFem::default();
+    let r = raw.unwrap_or(&d);
+    let cells = r.cells.unwrap_or(12);
+    if !(6..=40).contains(&cells) {
+        bail!(
+            "{}: 6 … 40 cells are expected (12: 100 k DOF, 8 s per ellipse), got {cells}",
+            case.at("table.fem", "cells")
+        );
+    }
+    let mut m = FeCreep::new(cells);
+    for (key, value, target) in [
+        ("half_length_in_a", r.half_length_in_a, &mut m.mesh.half_length),
+        ("half_width_in_b", r.half_width_in_b, &mut m.mesh.half_width),
+        ("depth_in_semi_axes", r.depth_in_semi_axes, &mut m.mesh.depth),
+    ] {
+        if let Some(v) = value {
+            if !(v.is_finite() && v >= 1.0) {
+                bail!(
+                    "{}: a multiple ≥ 1 is expected, got {}",
+                    case.at("table.fem", key),
+                    Sig(v)
+                );
+            }
+            *target = Size::TimesSemiAxis(v);
+        }
+    }
+    Ok(m)
 }
 
 /// The build's options and the model, validated.
 struct TableCase {
-    spec: ModelSpec,
+    source: Source,
     options: BuildOptions,
     /// the model's options in words, for the provenance
     describe: String,
+}
+
+/// The builder's options of `[table]`.
+fn options(case: &CaseFile, t: &RawTable) -> Result<BuildOptions> {
+    let d = BuildOptions::default();
+    let max = t.max_nodes.unwrap_or(d.max_nodes[0]);
+    let options = BuildOptions {
+        poisson: t.poisson.clone().unwrap_or(d.poisson),
+        ratio_min: t.ratio_min.unwrap_or(d.ratio_min),
+        ratio_max: t.ratio_max.unwrap_or(d.ratio_max),
+        initial: t.initial_nodes.unwrap_or(d.initial),
+        max_nodes: [max; 4],
+        tolerance: t.tolerance.unwrap_or(d.tolerance),
+        max_passes: t.max_passes.unwrap_or(d.max_passes),
+        refine_per_pass: t.refine_per_pass.unwrap_or(d.refine_per_pass),
+        max_evaluations: t.max_evaluations.unwrap_or(d.max_evaluations),
+        samples: t.samples.unwrap_or(d.samples),
+        validation: t.validation.unwrap_or(d.validation),
+        seed: t.seed.unwrap_or(d.seed),
+    };
+    options.validate().map_err(|e| match e {
+        BuildError::Option { name, .. } => {
+            let key = match name {
+                "initial" => "initial_nodes",
+                other => other,
+            };
+            anyhow!("{}: {e}", case.at("table", key))
+        }
+        other => anyhow!("{}: {other}", case.at("table", "")),
+    })?;
+    Ok(options)
 }
 
 fn load_case(case: &CaseFile) -> Result<TableCase> {
@@ -72,9 +177,36 @@ fn load_case(case: &CaseFile) -> Result<TableCase> {
         bail!("{}: no [table] section (see docs/case-files.md)", case.path.display());
     };
     let name = t.model.as_deref().unwrap_or("exact");
+    if t.fem.is_some() && name != "fem" {
+        bail!("{}: [table.fem] is for model = \"fem\"", case.at("table", "model"));
+    }
+    if name == "fem" {
+        let model = fem_model(case, t.fem.as_ref())?;
+        let options = options(case, t)?;
+        let size = |s: Size| match s {
+            Size::TimesSemiAxis(v) => format!("{v}"),
+            Size::Metres(v) => format!("{v} m"),
+        };
+        let describe = format!(
+            "fem: the crossed finite-element bodies of each ellipse (wheel of revolution, R1 = 1/(2A) = {} m; rail extruded; both crowned R' = 1/B), {} x {} cells, margin {}, block {} a x {} b x {} max(a, b), {:?} elements, translated condensation, exact stick",
+            wheelrail_fem::creep::TABLE_WHEEL_RADIUS,
+            model.cells,
+            model.cells,
+            model.margin,
+            size(model.mesh.half_length),
+            size(model.mesh.half_width),
+            size(model.mesh.depth),
+            model.mesh.kind
+        );
+        return Ok(TableCase {
+            source: Source::Fem(model),
+            options,
+            describe,
+        });
+    }
     let kind = ModelKind::from_name(name).ok_or_else(|| {
         anyhow!(
-            "{}: unknown model {name:?}; expected one of {}",
+            "{}: unknown model {name:?}; expected one of {}, fem",
             case.at("table", "model"),
             ModelKind::names()
         )
@@ -104,32 +236,7 @@ fn load_case(case: &CaseFile) -> Result<TableCase> {
         // the solver's tolerance, wheelrail_contact::exact::model)
         e.warm_start = true;
     }
-    let d = BuildOptions::default();
-    let max = t.max_nodes.unwrap_or(d.max_nodes[0]);
-    let options = BuildOptions {
-        poisson: t.poisson.clone().unwrap_or(d.poisson),
-        ratio_min: t.ratio_min.unwrap_or(d.ratio_min),
-        ratio_max: t.ratio_max.unwrap_or(d.ratio_max),
-        initial: t.initial_nodes.unwrap_or(d.initial),
-        max_nodes: [max; 4],
-        tolerance: t.tolerance.unwrap_or(d.tolerance),
-        max_passes: t.max_passes.unwrap_or(d.max_passes),
-        refine_per_pass: t.refine_per_pass.unwrap_or(d.refine_per_pass),
-        max_evaluations: t.max_evaluations.unwrap_or(d.max_evaluations),
-        samples: t.samples.unwrap_or(d.samples),
-        validation: t.validation.unwrap_or(d.validation),
-        seed: t.seed.unwrap_or(d.seed),
-    };
-    options.validate().map_err(|e| match e {
-        BuildError::Option { name, .. } => {
-            let key = match name {
-                "initial" => "initial_nodes",
-                other => other,
-            };
-            anyhow!("{}: {e}", case.at("table", key))
-        }
-        other => anyhow!("{}: {other}", case.at("table", "")),
-    })?;
+    let options = options(case, t)?;
     let describe = match &spec {
         ModelSpec::Exact(e) => format!(
             "exact: {} x {} elements, margin {}, normal tolerance {:e}, tangential tolerance {:e}, spin offset {}, warm start {}",
@@ -139,7 +246,7 @@ fn load_case(case: &CaseFile) -> Result<TableCase> {
         other => other.name().to_string(),
     };
     Ok(TableCase {
-        spec,
+        source: Source::Spec(spec),
         options,
         describe,
     })
@@ -227,7 +334,7 @@ impl Journal {
 
 /// The model through the journal.
 struct Resumable<'a> {
-    inner: &'a ModelSource,
+    inner: &'a dyn PointSource,
     journal: &'a Journal,
     failed: Mutex<Option<String>>,
 }
@@ -300,11 +407,9 @@ pub fn run_build(path: &Path, out: Option<PathBuf>, json: bool) -> Result<()> {
     });
     let journal_path = PathBuf::from(format!("{}.journal", dir.display()));
     let journal = Journal::open(journal_path.clone(), fingerprint(&case))?;
-    let source = ModelSource {
-        spec: case.spec.clone(),
-    };
+    let source = case.source.points();
     let resumable = Resumable {
-        inner: &source,
+        inner: source.as_ref(),
         journal: &journal,
         failed: Mutex::new(None),
     };
@@ -312,7 +417,7 @@ pub fn run_build(path: &Path, out: Option<PathBuf>, json: bool) -> Result<()> {
     let start = std::time::Instant::now();
     let mut table = build(&resumable, &case.options, &bar).map_err(|e| anyhow!("{}: {e}", file.path.display()))?;
     bar.0.lock().unwrap_or_else(|p| p.into_inner()).finish_and_clear();
-    table.provenance.model = case.spec.name().to_string();
+    table.provenance.model = case.source.name().to_string();
     table.provenance.options = case.describe.clone();
     table.provenance.program = format!("wheelrail {}", env!("CARGO_PKG_VERSION"));
     let map = error_map(
@@ -329,7 +434,7 @@ pub fn run_build(path: &Path, out: Option<PathBuf>, json: bool) -> Result<()> {
     table.provenance.report.seconds = start.elapsed().as_secs_f64();
     let mut outputs = Outputs::default();
     outputs.add("creep_table.wrct", format::to_bytes(&table));
-    add_map(&mut outputs, &map, &table, case.spec.name())?;
+    add_map(&mut outputs, &map, &table, case.source.name())?;
     let mut summary = summary(&table);
     summary.error_map = Some(&map);
     outputs.add("table_report.json", serde_json::to_string_pretty(&summary)? + "\n");
@@ -487,15 +592,14 @@ pub fn run_check(path: &Path, table_path: &Path, out: Option<PathBuf>, json: boo
             .unwrap_or_else(|| "table".into());
         PathBuf::from("out").join(format!("{stem}_check"))
     });
-    let source = ModelSource {
-        spec: case.spec.clone(),
-    };
+    let source = case.source.points();
+    let source = source.as_ref();
     let bar = Bar(Mutex::new(ProgressBar::hidden()));
     let fail = |e: BuildError| anyhow!("{} against {}: {e}", table_path.display(), file.path.display());
-    let validation = validate(&table, &source, case.options.validation, case.options.seed, &bar).map_err(fail)?;
+    let validation = validate(&table, source, case.options.validation, case.options.seed, &bar).map_err(fail)?;
     let map = error_map(
         &table,
-        &source,
+        source,
         MAP_RATIO,
         MAP_S,
         MAP_DIRECTIONS,
@@ -505,7 +609,7 @@ pub fn run_check(path: &Path, table_path: &Path, out: Option<PathBuf>, json: boo
     .map_err(fail)?;
     bar.0.lock().unwrap_or_else(|p| p.into_inner()).finish_and_clear();
     let mut outputs = Outputs::default();
-    add_map(&mut outputs, &map, &table, case.spec.name())?;
+    add_map(&mut outputs, &map, &table, case.source.name())?;
     #[derive(serde::Serialize)]
     struct Check<'a> {
         table: String,
