@@ -13,7 +13,7 @@
 //! Over 5 runs (120 cases) the points landed in single-point contact (38)
 //! and on the two-point tread states at the pair's jumps (82);
 //! `--nocapture` shows each point's regime.
-mod common;
+use crate::common;
 
 use proptest::prelude::*;
 use wheelrail_contact::creep::Heuristic;

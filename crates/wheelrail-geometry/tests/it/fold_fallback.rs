@@ -13,7 +13,7 @@
 //! solve's; S1002/UIC60 cold solves equal the marched table.
 //! Parameters: gauge 1435 mm, flange-back distance 1360 mm, r0 460 mm.
 
-mod common;
+use crate::common;
 
 use wheelrail_geometry::{
     contact_table, ContactRow, ContactSolver, RollSource, RootRule, SearchOptions, Side, TableOptions, Track, Wheelset,

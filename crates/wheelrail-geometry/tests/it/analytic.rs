@@ -1,7 +1,5 @@
 //! Analytic checks: a cone on a knife edge and two circles.
 
-mod common;
-
 use wheelrail_geometry::{ContactSolver, SearchOptions, Side, Track, Wheelset};
 use wheelrail_profile::synthetic::{circular_arc, cone_wheel, knife_edge, ConeWheelOptions};
 use wheelrail_profile::{Profile, ProfileKind};

@@ -8,7 +8,7 @@
 //! head whose crest is 0.58 mm from the profile's end, a wheel 0.3 m tall);
 //! and the definition of the flangeway clearance (`crate::fit`).
 
-mod common;
+use crate::common;
 
 use wheelrail_geometry::{ContactSolver, GeometryError, Misfit, SearchOptions, Side, Track, Wheelset};
 use wheelrail_profile::{builtin, Profile, ProfileKind, ProfilePoints};

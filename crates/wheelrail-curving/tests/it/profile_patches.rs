@@ -20,7 +20,7 @@
 //! size, 2 rows of elements around a 30-element patch).
 //! Parameters: W = 100 kN, μ = 0.3, V = 20 m/s, no cant, R = 5000 and
 //! 3000 m (single point; x = 1.4 and 2.3 mm on the ±4 mm table).
-mod common;
+use crate::common;
 
 use wheelrail_contact::exact::model::Exact;
 use wheelrail_contact::exact::NormalOptions;

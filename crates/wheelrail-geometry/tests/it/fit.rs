@@ -8,7 +8,7 @@
 //! Goal: the clearance of the benchmark wheelset; typed errors for a
 //! wheelset that does not fit (flange backs at the gauge; gauge 1600 mm).
 
-mod common;
+use crate::common;
 
 use wheelrail_geometry::{ContactSolver, GeometryError, Misfit, SearchOptions, Wheelset};
 use wheelrail_profile::Profile;

@@ -14,7 +14,7 @@
 //! outer wheel).
 //! Parameters: synthetic cone (γ = 0.05) on 0.3 m circular rails, heuristic
 //! creep, W = 100 kN, μ = 0.3, R = 2000 m, φ_SE = 0.05, φ_D ∈ {0, 2, 4} mrad.
-mod common;
+use crate::common;
 
 use wheelrail_contact::creep::Heuristic;
 use wheelrail_curving::*;

@@ -11,7 +11,7 @@
 //! (smoothing 1 mm) on the benchmark UIC60 (already canted 1:40), gauge
 //! 1435 mm, flange-back distance 1360 mm, r0 = 460 mm.
 
-mod common;
+use crate::common;
 
 use wheelrail_geometry::{ContactSolver, SearchOptions, Track, Wheelset};
 use wheelrail_profile::{builtin, parse_profile, Profile};

@@ -8,7 +8,7 @@
 //! Parameters: S1002/UIC60, W = 100 kN, μ = 0.3, heuristic; V = 20 m/s,
 //! R = 1000 (single point), 300 (two-point at a tread jump), 100 (two-point
 //! at the flange-root jump), 85 m (flange two-point contact).
-mod common;
+use crate::common;
 
 use wheelrail_contact::creep::Heuristic;
 use wheelrail_curving::*;

@@ -29,7 +29,7 @@
 //! rolling-radius conicity of the cone with the wheelset's roll, 0.0526;
 //! the bare cone's 0.05 differs by the roll correction `1/(1 − γ r0/u)`,
 //! see the geometry crate's `cone_on_knife_edge`).
-mod common;
+use crate::common;
 
 use wheelrail_contact::creep::Linear;
 use wheelrail_curving::*;

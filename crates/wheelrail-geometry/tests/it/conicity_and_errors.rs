@@ -1,6 +1,6 @@
 //! Equivalent conicity of a cone, and the typed errors.
 
-mod common;
+use crate::common;
 
 use wheelrail_geometry::{
     equivalent_conicity, ContactSolver, GeometryError, Misfit, SearchOptions, Side, Track, Wheelset,

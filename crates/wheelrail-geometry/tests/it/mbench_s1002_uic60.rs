@@ -7,7 +7,7 @@
 //! Goal: invariants (mirror symmetry, centred state, no penetration, `x_f`
 //! bracketing) and a loose check of the contact jumps.
 
-mod common;
+use crate::common;
 
 use common::{mbench, mbench_solver};
 use std::sync::OnceLock;

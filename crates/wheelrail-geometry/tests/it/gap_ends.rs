@@ -10,7 +10,7 @@
 //! just before the flange jump: a tread root region (≈ 38°) and a flange
 //! region (≈ 70°); default gap options (0.1 mm samples).
 
-mod common;
+use crate::common;
 
 use common::mbench_solver;
 use wheelrail_geometry::{gap_surfaces_for_row, GapOptions, Side, SurfaceEnd};

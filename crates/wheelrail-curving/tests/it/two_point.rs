@@ -7,7 +7,7 @@
 //! records (`Jump::from_delta`, `to_delta`).
 //! Parameters: S1002/UIC60, W = 100 kN, μ = 0.3, heuristic, V = 20 m/s,
 //! no cant; R = 300 m (two-point at the 4.85 mm tread jump), 90 m (flange).
-mod common;
+use crate::common;
 
 use common::{op, problem};
 use wheelrail_contact::creep::Heuristic;

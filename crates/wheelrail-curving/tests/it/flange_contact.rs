@@ -17,7 +17,7 @@
 //! Parameters: S1002/UIC60 (Manchester benchmark), W = 137.8 kN, μ = 0.3,
 //! heuristic creep model, V = 20 m/s, right-hand curves, no cant (the
 //! report in issue #10).
-mod common;
+use crate::common;
 
 use common::check::{Tolerances, TOUCHING};
 use std::f64::consts::FRAC_PI_4;

@@ -8,7 +8,7 @@
 //! to flange contact.
 //! Parameters: S1002/UIC60, W = 100 kN, μ = 0.3, V = 20 m/s, no cant,
 //! R = 3000, 1000, 600, 300 m.
-mod common;
+use crate::common;
 
 use common::{op, problem};
 use wheelrail_contact::creep::table::shipped;

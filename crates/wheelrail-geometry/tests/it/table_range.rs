@@ -7,7 +7,7 @@
 //! `docs/geometry.md` does not involve the range); decimal arithmetic for
 //! the shifts (`k / 10⁴` is the double nearest `k · 0.1 mm`).
 
-mod common;
+use crate::common;
 
 use wheelrail_geometry::{contact_table, table_shifts, TableOptions};
 

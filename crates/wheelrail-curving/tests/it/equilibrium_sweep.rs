@@ -12,7 +12,7 @@
 //! derivation, and all five residuals are below tolerance.
 //! Parameters: S1002/UIC60 (Manchester benchmark), W = 100 kN, μ = 0.3,
 //! heuristic creep model, right-hand curves without cant.
-mod common;
+use crate::common;
 
 use wheelrail_contact::creep::Heuristic;
 use wheelrail_curving::*;

@@ -10,7 +10,7 @@
 //! test bank, R = 100 mm both) and on the Manchester benchmark S1002/UIC60.
 //! Grid: the default 401 points over ±20 mm (0.1 mm), `max_gap` 1 mm.
 
-mod common;
+use crate::common;
 
 use common::mbench_solver;
 use std::sync::OnceLock;

@@ -9,7 +9,7 @@
 //! or rail's own profile frame (position, height, contact angle, rolling
 //! radius, curvatures, gap, flange flag) are those of the other side. The
 //! expected values are the symmetry, not our outputs.
-mod common;
+use crate::common;
 
 use proptest::prelude::*;
 use wheelrail_geometry::{ContactPoint, ContactSolver, Side};

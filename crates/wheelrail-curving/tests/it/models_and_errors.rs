@@ -8,7 +8,7 @@
 //! model rejected).
 //! Parameters: S1002/UIC60, W = 100 kN, μ = 0.3, V = 20 m/s, R = 300 m
 //! (two-point at the tread jump) and 100 m (flange).
-mod common;
+use crate::common;
 
 use common::{op, problem};
 use wheelrail_contact::creep::{CreepModel, Fastsim, FastsimGrid, Heuristic, Polach};
