@@ -107,7 +107,7 @@ pub fn parse(text: &str, name: &str) -> Result<ProfilePoints, ProfileError> {
                     format!("expected two numbers 's z', found {}", v.len()),
                 ))
             }
-            Err(bad @ BadData::DecimalComma) => return Err(bad_number(name, line_no, &bad)),
+            Err(bad @ (BadData::DecimalComma | BadData::NotFinite(_))) => return Err(bad_number(name, line_no, &bad)),
             Err(bad) => {
                 let looks_like_header = raw.is_empty()
                     && !header_seen

@@ -133,6 +133,15 @@ pub const MAX_HEIGHT_OVER_WIDTH: f64 = 2.0;
 /// at least 4 distinct points (reported at the line where the data end) and
 /// a plausible size ([`MIN_WIDTH`], [`MAX_WIDTH`], [`MAX_HEIGHT_OVER_WIDTH`]).
 fn check_file_points(points: &ProfilePoints, text: &str, format: Format) -> Result<(), ProfileError> {
+    // Every number was read finite (`numbers`); a header value (a SIMPACK
+    // shift, angle or tiny length factor) can still make a point overflow,
+    // and the size checks below and the kind's shape test cannot see NaN.
+    if let Some(i) = (0..points.s.len()).find(|&i| !(points.s[i].is_finite() && points.z[i].is_finite())) {
+        return Err(ProfileError::NotFinite {
+            name: points.name.clone(),
+            line: points.lines.get(i).copied().unwrap_or(0),
+        });
+    }
     let count = points.distinct_len();
     if count < 4 {
         return Err(ProfileError::TooFewPoints {
@@ -148,7 +157,6 @@ fn check_file_points(points: &ProfilePoints, text: &str, format: Format) -> Resu
         hi - lo
     };
     let (width, height) = (extent(&points.s), extent(&points.z));
-    // NaN extents (non-finite coordinates) are left to `Profile::from_points`.
     let implausible = !(MIN_WIDTH..=MAX_WIDTH).contains(&width) || height > MAX_HEIGHT_OVER_WIDTH * width;
     if implausible && width.is_finite() && height.is_finite() {
         let hint = match format {
@@ -194,6 +202,9 @@ pub(crate) fn strip_bom(text: &str) -> &str {
 pub(crate) enum BadData {
     /// This token is not a number.
     Token(String),
+    /// This token reads as a number that is not finite (`inf`, `NaN`,
+    /// `1e999`: beyond double precision).
+    NotFinite(String),
     /// Whitespace-separated numbers written with decimal commas (`12,5 3,25`).
     DecimalComma,
 }
@@ -223,7 +234,11 @@ fn is_decimal_comma_number(token: &str) -> bool {
 ///   MiniProf: whitespace-separated formats) such a field is rejected on any
 ///   line.
 pub(crate) fn numbers(line: &str, comma_separates: bool) -> Result<Vec<f64>, BadData> {
-    let parse = |t: &str, shown: &str| t.parse::<f64>().map_err(|_| BadData::Token(shown.to_string()));
+    let parse = |t: &str, shown: &str| match t.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(BadData::NotFinite(shown.to_string())),
+        Err(_) => Err(BadData::Token(shown.to_string())),
+    };
     if line.contains(';') {
         return line
             .split(|c: char| c.is_whitespace() || c == ';')
@@ -248,6 +263,9 @@ pub(crate) fn bad_number(name: &str, line: usize, bad: &BadData) -> ProfileError
         line,
         message: match bad {
             BadData::Token(token) => format!("cannot read '{token}' as a number"),
+            BadData::NotFinite(token) => {
+                format!("'{token}' is not a finite number (infinite, not a number, or beyond ±1.8e308)")
+            }
             BadData::DecimalComma => {
                 "decimal commas are not supported: use '.' (or separate the columns by ';')".to_string()
             }

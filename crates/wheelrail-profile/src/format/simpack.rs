@@ -142,7 +142,8 @@ pub fn parse(text: &str, name: &str) -> Result<ProfilePoints, ProfileError> {
             let bad = match &parsed {
                 Ok(v) => v.len() < 2 || v.len() > 3,
                 Err(BadData::Token(_)) => true,
-                Err(BadData::DecimalComma) => false, // a complete line, in the wrong notation
+                // a complete line, in the wrong notation or out of range
+                Err(BadData::DecimalComma | BadData::NotFinite(_)) => false,
             };
             if bad && line_no == last_line {
                 // An unreadable last line inside the point block: the file was cut short.
@@ -171,11 +172,16 @@ pub fn parse(text: &str, name: &str) -> Result<ProfilePoints, ProfileError> {
         let key = key.trim().to_ascii_lowercase();
         let value = value.trim();
         let num = || -> Result<f64, ProfileError> {
-            value.parse::<f64>().map_err(|_| ProfileError::Parse {
+            let error = |what: &str| ProfileError::Parse {
                 name: name.to_string(),
                 line: line_no,
-                message: format!("value of '{key}' is not a number: '{value}'"),
-            })
+                message: format!("value of '{key}' is not {what}: '{value}'"),
+            };
+            match value.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                Ok(_) => Err(error("a finite number")),
+                Err(_) => Err(error("a number")),
+            }
         };
         match (block, key.as_str()) {
             (Block::Header, "type") => {

@@ -80,18 +80,41 @@ fn too_few_points() {
     assert!(err.to_string().contains("few.prr, line 13"));
 }
 
+/// A number that is not finite (`NaN`, `inf`, or beyond double precision)
+/// is refused by the reader at its line, naming it; a finite one that a
+/// SIMPACK header value makes overflow (a tiny `units.len.f`) is refused at
+/// its point's line.
 #[test]
 fn nan_coordinate() {
     let err = build("# kind = rail\n-10 0\n-5 0\n0 NaN\n5 0\n10 0\n", "nan.csv").unwrap_err();
     assert_eq!(
-        err,
-        ProfileError::NotFinite {
-            name: "nan.csv".into(),
-            line: 4
-        }
+        err.to_string(),
+        "nan.csv, line 4: 'NaN' is not a finite number (infinite, not a number, or beyond ±1.8e308)"
     );
     let err = build("-10 0\n-5 0\n0 inf\n5 0\n10 0\n", "inf.txt").unwrap_err();
-    assert!(matches!(err, ProfileError::NotFinite { line: 3, .. }));
+    assert!(matches!(err, ProfileError::Parse { line: 3, .. }), "{err:?}");
+    let err = build("-10 0\n-5 0\n0 1e999\n5 0\n10 0\n", "big.csv").unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("big.csv, line 3: '1e999' is not a finite number"),
+        "{err}"
+    );
+    // SIMPACK: a header value that is not finite, and a point that overflows
+    let text = simpack(0, "  -10 0\n  -5 0\n  0 0\n  5 0\n  10 0\n").replace("mirror.y = 0", "rotate = nan");
+    let err = build(&text, "r.prr").unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "r.prr, line 7: value of 'rotate' is not a finite number: 'nan'"
+    );
+    let text = simpack(0, "  -10 0\n  -5 1e300\n  0 0\n  5 0\n  10 0\n").replace("1000.", "1e-10");
+    let err = build(&text, "o.prr").unwrap_err();
+    assert_eq!(
+        err,
+        ProfileError::NotFinite {
+            name: "o.prr".into(),
+            line: 11
+        }
+    );
 }
 
 #[test]

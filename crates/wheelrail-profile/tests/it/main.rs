@@ -7,3 +7,4 @@ mod data_files;
 mod frames;
 mod synthetic;
 mod text_forms;
+mod fuzz_regressions;
