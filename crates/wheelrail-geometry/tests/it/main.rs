@@ -14,5 +14,6 @@ mod input_checks;
 mod mbench_s1002_uic60;
 mod measured_fold_symmetry;
 mod mirror_different_wheels;
+mod perturbation;
 mod properties;
 mod table_range;
