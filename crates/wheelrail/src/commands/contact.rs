@@ -899,6 +899,19 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     // the maps of an earlier run with more patches go with the new set
     files.replacing(output::is_output_name);
     let all: Vec<PatchTotals> = results.iter().map(|r| totals(&case, r)).collect();
+    // the totals (`--json`, the summary) and the fields of grid.csv
+    crate::output::check_finite(&format!("{}: the contact totals", path.display()), &all)?;
+    for (n, r) in results.iter().enumerate() {
+        let what = |field: &str| format!("{}: patch {}: the {field} field", path.display(), n + 1);
+        if let Some(p) = &r.normal {
+            crate::output::check_finite(&what("pressure"), &p.normal.pressure)?;
+            crate::output::check_finite(&what("gap"), &p.gap)?;
+        }
+        if let Some(t) = &r.tangential {
+            crate::output::check_finite(&what("traction tx"), &t.tx)?;
+            crate::output::check_finite(&what("traction ty"), &t.ty)?;
+        }
+    }
     warn_plausibility(&file, &case, &results, &all);
     let dir = common.out_dir(&path.to_string_lossy());
     let written = files.write(&dir)?;

@@ -810,6 +810,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
         .evaluate_with(|| bar.inc(1))
         .with_context(|| file.path.display().to_string())?;
     bar.finish_and_clear();
+    crate::output::check_finite(&format!("{}: the creep forces", path.display()), &evals)?;
     let files = outputs(&case, &evals)?;
     let dir = common.out_dir(&path.to_string_lossy());
     let written = files.write(&dir)?;

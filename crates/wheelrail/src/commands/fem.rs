@@ -714,17 +714,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     })?;
     bar.finish_and_clear();
     let out = summary(&case, &run);
-    for (what, v) in [
-        ("p_max", out.p_max),
-        ("reaction_sum", out.reaction_sum),
-        ("von_mises_max_wheel", out.von_mises_max_wheel),
-        ("von_mises_max_rail", out.von_mises_max_rail),
-        ("compliance_vs_halfspace", out.compliance_vs_halfspace),
-    ] {
-        if !v.is_finite() {
-            bail!("{}: the FE solution gave a non-finite {what}", file.path.display());
-        }
-    }
+    crate::output::check_finite(&format!("{}: the finite-element solution", path.display()), &out)?;
     if run.n_patches > 1 {
         eprintln!(
             "warning: {}: the gap has {} contact regions; the finite elements mesh the first in contact only",

@@ -492,6 +492,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     let case = CaseFile::load(path)?;
     let geometry = load_case(&case)?;
     let out = solve(&geometry).with_context(|| format!("{}: the contact-geometry table", case.path.display()))?;
+    crate::output::check_finite(&format!("{}: the contact-geometry table", case.path.display()), &out)?;
     let table = &out.table;
     warn_conicity_amplitude(table);
     warn_flange_tip(&case, table);

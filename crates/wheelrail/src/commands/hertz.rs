@@ -199,6 +199,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
         e.context(case.at("hertz", &keys))
     })?;
     finite(&out).with_context(|| case.at("hertz", "normal_load"))?;
+    crate::output::check_finite(&format!("{}: the Hertz solution", path.display()), &out)?;
     let g = out.kalker.g_modulus;
     if out.hertz.p0 > PLAUSIBLE_PRESSURE_RATIO * g {
         eprintln!(

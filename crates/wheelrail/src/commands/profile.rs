@@ -87,6 +87,11 @@ pub fn run(spec: &str, smoothing: f64, common: &CommonArgs) -> Result<()> {
             .iter()
             .map(|p| vec![p.t, p.s, p.z, p.angle, p.curvature])
             .collect();
+        crate::output::check_finite(&format!("{spec}: the summary"), &summary)?;
+        crate::output::check_finite(
+            &format!("{spec}: the spline samples (t, s, z, angle, curvature)"),
+            &rows,
+        )?;
         out.add(
             format!("{stem}.spline.csv"),
             csv_string(&["t_m", "s_m", "z_m", "angle_rad", "curvature_1_per_m"], &rows)?,

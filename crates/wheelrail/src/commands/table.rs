@@ -60,14 +60,14 @@ pub struct RawTable {
 }
 
 /// The build's options and the model, validated.
-struct TableCase {
+pub struct TableCase {
     spec: ModelSpec,
     options: BuildOptions,
     /// the model's options in words, for the provenance
     describe: String,
 }
 
-fn load_case(case: &CaseFile) -> Result<TableCase> {
+pub fn load_case(case: &CaseFile) -> Result<TableCase> {
     let Some(t) = case.raw.table.as_ref() else {
         bail!("{}: no [table] section (see docs/case-files.md)", case.path.display());
     };
@@ -332,6 +332,7 @@ pub fn run_build(path: &Path, out: Option<PathBuf>, json: bool) -> Result<()> {
     add_map(&mut outputs, &map, &table, case.spec.name())?;
     let mut summary = summary(&table);
     summary.error_map = Some(&map);
+    crate::output::check_finite(&format!("{}: the table", file.path.display()), &summary)?;
     outputs.add("table_report.json", serde_json::to_string_pretty(&summary)? + "\n");
     let written = outputs.write(&dir)?;
     drop(journal);
@@ -465,6 +466,7 @@ pub fn read_table(path: &Path) -> Result<CreepTable> {
 /// `wheelrail table show`.
 pub fn run_show(path: &Path, json: bool) -> Result<()> {
     let t = read_table(path)?;
+    crate::output::check_finite(&path.display().to_string(), &summary(&t))?;
     if json {
         say(serde_json::to_string_pretty(&summary(&t))?);
     } else {
@@ -519,6 +521,7 @@ pub fn run_check(path: &Path, table_path: &Path, out: Option<PathBuf>, json: boo
         validation: &validation,
         error_map: &map,
     };
+    crate::output::check_finite(&format!("{}: the check", table_path.display()), &check)?;
     let text = serde_json::to_string_pretty(&check)?;
     outputs.add("table_check.json", text.clone() + "\n");
     let written = outputs.write(&dir)?;

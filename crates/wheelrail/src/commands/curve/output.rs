@@ -109,8 +109,38 @@ fn finite(v: f64) -> Option<f64> {
     v.is_finite().then_some(v)
 }
 
-/// The record of one point.
+/// The record of one point: a solution with a number that is not finite
+/// (found by the output boundary's check, [`crate::output::non_finite`]) is
+/// a failed point whose reason names the quantity, never a row of NaN.
 pub fn point_out(op: &Operating, result: &Result<CurvingSolution, CurvingError>) -> PointOut {
+    let p = record(op, result);
+    let Some((path, v)) = crate::output::non_finite(&p) else {
+        return p;
+    };
+    PointOut {
+        x: None,
+        yaw: None,
+        spin_change: None,
+        contacts: Vec::new(),
+        residual_max: p.residual_max.filter(|r| r.is_finite()),
+        converged: false,
+        two_point: false,
+        regime: None,
+        regime_shift: None,
+        angle_of_attack: None,
+        roll: None,
+        residuals: None,
+        wheels: Vec::new(),
+        reason: Some(format!(
+            "the solution has {path} = {}, not a finite number",
+            wheelrail_core::fmt::Sig(v)
+        )),
+        ..p
+    }
+}
+
+/// The record of one point as solved.
+fn record(op: &Operating, result: &Result<CurvingSolution, CurvingError>) -> PointOut {
     let cant_deficiency = op.cant_deficiency(STANDARD_GRAVITY);
     match result {
         Ok(s) => {
