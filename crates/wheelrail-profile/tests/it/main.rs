@@ -5,6 +5,6 @@
 mod bad_files;
 mod data_files;
 mod frames;
+mod fuzz_regressions;
 mod synthetic;
 mod text_forms;
-mod fuzz_regressions;
