@@ -4,6 +4,7 @@
 //! and profiles (the only place that touches the file system), validates them
 //! into SI inputs, calls the kernels, and writes CSV, JSON, SVG and HTML.
 
+mod args;
 mod case;
 mod commands;
 mod models;
@@ -13,6 +14,7 @@ mod profiles;
 mod report;
 mod thesis;
 
+use args::CommonArgs;
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -23,43 +25,6 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Command,
-}
-
-/// Options every command that reads a case file shares.
-#[derive(clap::Args, Debug, Clone)]
-pub struct CommonArgs {
-    /// Print one JSON document (SI units) on stdout instead of the text summary.
-    #[arg(long)]
-    json: bool,
-    /// Directory for the CSV/SVG output files (created if missing; default
-    /// `out/<case or profile name>/`).
-    #[arg(long, value_name = "DIR")]
-    out: Option<PathBuf>,
-}
-
-impl CommonArgs {
-    /// The output folder of a profile: `--out`, or `out/<file name with its
-    /// extension>` (a rail `x.prr` and a wheel `x.prw` do not share a folder).
-    pub fn out_dir_with_extension(&self, input: &str) -> PathBuf {
-        self.out.clone().unwrap_or_else(|| {
-            let name = std::path::Path::new(input)
-                .file_name()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_else(|| "wheelrail".into());
-            PathBuf::from("out").join(name)
-        })
-    }
-
-    /// The output folder: `--out`, or `out/<stem of the input file>`.
-    pub fn out_dir(&self, input: &str) -> PathBuf {
-        self.out.clone().unwrap_or_else(|| {
-            let stem = std::path::Path::new(input)
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_else(|| "wheelrail".into());
-            PathBuf::from("out").join(stem)
-        })
-    }
 }
 
 #[derive(Subcommand, Debug)]
