@@ -738,17 +738,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     })?;
     bar.finish_and_clear();
     let out = summary(&case, &run);
-    for (what, v) in [
-        ("p_max", out.p_max),
-        ("reaction_sum", out.reaction_sum),
-        ("von_mises_max_wheel", out.von_mises_max_wheel),
-        ("von_mises_max_rail", out.von_mises_max_rail),
-        ("compliance_vs_halfspace", out.compliance_vs_halfspace),
-    ] {
-        if !v.is_finite() {
-            bail!("{}: the FE solution gave a non-finite {what}", file.path.display());
-        }
-    }
+    crate::output::check_finite(&format!("{}: the finite-element solution", path.display()), &out)?;
     if run.n_patches > 1 {
         eprintln!(
             "warning: {}: the gap has {} contact regions; the finite elements mesh the first in contact only",
@@ -765,27 +755,10 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     // a rerun with fewer creepages or increments leaves none of the old rolling files
     files.replacing(fem_rolling::is_output_name);
     let rolling = fem_rolling::summary(&run.fe, &run.rolling);
-    for r in &rolling {
-        let finite = [
-            r.fx_steady,
-            r.fy_steady,
-            r.mz_steady,
-            r.halfspace.fx,
-            r.halfspace.fy,
-            r.halfspace.mz,
-        ]
-        .iter()
-        .chain(r.reaction_sum.iter())
-        .chain(r.history.iter().flatten())
-        .all(|v| v.is_finite());
-        if !finite {
-            bail!(
-                "{}: the FE rolling solution at ξ = {} gave a non-finite force",
-                file.path.display(),
-                Sig(r.creepage.xi)
-            );
-        }
-    }
+    crate::output::check_finite(
+        &format!("{}: the finite-element rolling solution", path.display()),
+        &rolling,
+    )?;
     let dir = common.out_dir(&path.to_string_lossy());
     let written = files.write(&dir)?;
     if common.json {
