@@ -474,12 +474,24 @@ pub fn curving_section(fc: &FemCurving, tables: &TableResults, report: &mut Repo
         ],
         &rows,
     );
+    let heur_worst = [heur_mb, &fc.thesis[2]]
+        .iter()
+        .zip([(exact_mb, 0.3), (&fc.thesis[0], 0.65)])
+        .map(|(run, (exact, mu))| differences(run, exact, mu).0)
+        .fold([0.0f64; 4], |a, b| [0, 1, 2, 3].map(|k| a[k].max(b[k])));
+    let p = |w: [f64; 4]| {
+        format!(
+            "{} in shift, {} in yaw, {} in normal force and {} (of μN) in creep force",
+            report::percent(w[0]),
+            report::percent(w[1]),
+            report::percent(w[2]),
+            report::percent(w[3])
+        )
+    };
     report.shows(&format!(
-        "the curving solution on finite-element creep forces lies within {} in shift, {} in yaw, {} in normal and {} (of μN) in creep forces of the exact half-space theory's over both sweeps: the finite bodies change the creep forces by about a per cent (docs/fem.md), and curving follows; the heuristic law's departures are larger. The thesis' intended chain — finite-element creep forces inside the Newton iteration of the curving equations — runs, at the cost of a table built once.",
-        report::percent(fem_worst[0]),
-        report::percent(fem_worst[1]),
-        report::percent(fem_worst[2]),
-        report::percent(fem_worst[3]),
+        "the thesis' intended chain runs: finite-element creep forces inside the Newton iteration of the curving equations, at microseconds a point through a table built once. Over both sweeps the solution on them lies within {} of the exact half-space theory's (the heuristic law: {}). Two errors make that difference: the finite bodies' own, which grows with a/b on the square 12 × 12 cell count (cells a/b times longer than wide: within 1 % of μN of the half-space up to a/b = 1, about 4 % in spin at a/b = 8; docs/fem.md), and the FE table's interpolation (validation above); the yaw, set by a small balance of the longitudinal forces, magnifies both, most near the flange root where a/b is largest.",
+        p(fem_worst),
+        p(heur_worst),
     ));
     // the figure: both sweeps, x and θ, the three models
     let radius_panel = |title: &str, y: &str, q: &dyn Fn(&PointOut) -> f64| Panel {
