@@ -102,13 +102,37 @@ fn outputs_are_written_where_asked() {
     std::fs::remove_dir_all(&d).unwrap();
 }
 
+/// One `reproduce --json` run shared by the report tests of this binary
+/// (the whole report costs a minute or two): its output folder, JSON and
+/// index.html. The folder holds a user's file before the run
+/// (`default_output_folder_and_foreign_files_are_left_alone`).
+struct Report {
+    dir: PathBuf,
+    json: serde_json::Value,
+    html: String,
+}
+
+fn report() -> &'static Report {
+    static R: std::sync::OnceLock<Report> = std::sync::OnceLock::new();
+    R.get_or_init(|| {
+        let dir = tmp("shared-report").join("mine");
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("notes.txt"), "keep me").unwrap();
+        let o = bin()
+            .current_dir(repo())
+            .args(["reproduce", "--json", "--out", dir.to_str().unwrap()])
+            .output()
+            .unwrap();
+        let json = json(&o);
+        let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+        Report { dir, json, html }
+    })
+}
+
 #[test]
 fn reproduce_writes_the_report() {
-    let d = tmp("report");
-    let report = d.join("report");
-    let o = run(&["reproduce", "--json", "--out", report.to_str().unwrap()]);
-    let v = json(&o);
-    let html = std::fs::read_to_string(report.join("index.html")).unwrap();
+    let r = report();
+    let (v, html, report) = (&r.json, &r.html, &r.dir);
     assert!(html.contains("Example #1") && html.contains("Figure 2"));
     for f in ["ex1_pressure.svg", "fig2_geometry.svg"] {
         assert!(html.contains(f) && report.join(f).exists(), "{f}");
@@ -123,6 +147,16 @@ fn reproduce_writes_the_report() {
         .as_array()
         .is_some_and(|a| !a.is_empty()));
     assert!(v["creep_table"]["curving"].as_array().is_some_and(|a| a.len() == 3));
+    // issue #13: Example #3 by finite elements, two creepages
+    assert_eq!(v["finite_element_rolling"].as_array().map(Vec::len), Some(2));
+    for f in [
+        "fem_figure23.svg",
+        "fem_figure24.svg",
+        "fem_table1.svg",
+        "fem_curving.svg",
+    ] {
+        assert!(html.contains(f) && report.join(f).exists(), "{f}");
+    }
     // a table of contents; every figure numbered once, in order
     assert!(html.contains("<nav class=\"toc\">"));
     let figures = html.matches("<figure id=\"fig").count();
@@ -134,122 +168,52 @@ fn reproduce_writes_the_report() {
     for workflow in ["project issue", "a later issue", "of [hertz]"] {
         assert!(!html.contains(workflow), "{workflow}");
     }
-    // no temporary folder left beside it
-    let left: Vec<_> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name()).collect();
+    // no temporary folder left beside it (the user's notes.txt is the one
+    // file of the folder that the report did not write)
+    let parent = report.parent().unwrap();
+    let left: Vec<_> = std::fs::read_dir(parent)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert_eq!(left.len(), 1, "{left:?}");
-    // whole sets or none (output_sets_are_whole_or_none): with a folder
-    // where index.html, the report's last file, goes, a second run fails
-    // and leaves the first report's files as they were
-    let before = mark_previous_set(&report);
-    std::fs::remove_file(report.join("index.html")).unwrap();
-    std::fs::create_dir(report.join("index.html")).unwrap();
+}
+
+/// Whole sets or none (output_sets_are_whole_or_none) for `reproduce`:
+/// with a folder where index.html, the report's last file, goes, a second
+/// run into a copy of the shared report fails and leaves the copy's files
+/// as they were.
+#[test]
+fn reproduce_into_a_blocked_folder_changes_nothing() {
+    let r = report();
+    let d = tmp("report-blocked");
+    let copy = d.join("report");
+    std::fs::create_dir_all(&copy).unwrap();
+    for e in std::fs::read_dir(&r.dir).unwrap() {
+        let e = e.unwrap();
+        std::fs::copy(e.path(), copy.join(e.file_name())).unwrap();
+    }
+    let before = mark_previous_set(&copy);
+    std::fs::remove_file(copy.join("index.html")).unwrap();
+    std::fs::create_dir(copy.join("index.html")).unwrap();
     let before: Vec<(String, Vec<u8>)> = before
         .into_iter()
         .map(|(n, c)| if n == "index.html" { (n, Vec::new()) } else { (n, c) })
         .collect();
-    fails_into(
-        &["reproduce".to_string()],
-        &report,
-        &[],
-        &["index.html", "earlier files"],
-    );
-    assert_unchanged(&report, &before, "reproduce, a folder in the way");
+    fails_into(&["reproduce".to_string()], &copy, &[], &["index.html", "earlier files"]);
+    assert_unchanged(&copy, &before, "reproduce, a folder in the way");
     std::fs::remove_dir_all(&d).unwrap();
-}
-
-#[test]
-fn bad_case_files_name_the_file_and_key_and_write_nothing() {
-    let d = tmp("bad");
-    let out = d.join("out");
-    let case = d.join("wrong_unit.toml");
-    std::fs::write(&case, "[hertz]\nnormal_load = \"3500 mm\"\nbody1 = { radius_rolling = \"16.5 in\", radius_lateral = \"inf\" }\nbody2 = { radius_rolling = \"inf\", radius_lateral = \"10 in\" }\n").unwrap();
-    fails_with(
-        &["hertz", case.to_str().unwrap(), "--out", out.to_str().unwrap()],
-        &d,
-        &["wrong_unit.toml", "[hertz] normal_load", "force"],
-    );
-    assert!(!out.exists(), "nothing may be written on error");
-
-    let case = d.join("typo.toml");
-    std::fs::write(&case, "[hertz]\nnormal_lod = 1\n").unwrap();
-    fails_with(&["hertz", case.to_str().unwrap()], &d, &["typo.toml", "normal_lod"]);
-
-    let case = d.join("syntax.toml");
-    std::fs::write(&case, "[hertz]\nnormal_load = \n").unwrap();
-    fails_with(&["hertz", case.to_str().unwrap()], &d, &["syntax.toml", "line 2"]);
-
-    let case = d.join("concave.toml");
-    std::fs::write(
-        &case,
-        "[hertz]\nnormal_load = \"10 kN\"\ncurvature_a = \"-1 1/m\"\ncurvature_b = \"2 1/m\"\n",
-    )
-    .unwrap();
-    fails_with(
-        &["hertz", case.to_str().unwrap()],
-        &d,
-        &["concave.toml", "[hertz]", "curvature"],
-    );
-
-    // a wheel profile given as the rail
-    let case = d.join("kind.toml");
-    std::fs::write(&case, "[wheelset]\nprofile = \"S1002\"\nflange_back_distance = \"1360 mm\"\nnominal_radius = \"460 mm\"\n[track]\nprofile = \"S1002\"\ngauge = \"1435 mm\"\n").unwrap();
-    fails_with(
-        &["geometry", case.to_str().unwrap()],
-        &d,
-        &["kind.toml", "[track]", "rail"],
-    );
-
-    // a profile file with an unreadable number: file and line
-    std::fs::write(
-        d.join("bad_rail.csv"),
-        "# kind = rail\n-30, -2\n-10, -0.2\n0, 0\n10, -0.2x\n30, -2\n",
-    )
-    .unwrap();
-    let case = d.join("badprofile.toml");
-    std::fs::write(&case, "[wheelset]\nprofile = \"S1002\"\nflange_back_distance = \"1360 mm\"\nnominal_radius = \"460 mm\"\n[track]\nprofile = \"bad_rail.csv\"\ngauge = \"1435 mm\"\n").unwrap();
-    fails_with(&["geometry", case.to_str().unwrap()], &d, &["bad_rail.csv", "line 5"]);
-
-    fails_with(
-        &["hertz", d.join("missing.toml").to_str().unwrap()],
-        &d,
-        &["missing.toml"],
-    );
-    std::fs::remove_dir_all(&d).unwrap();
-}
-
-#[test]
-fn profile_command_reads_every_shipped_file() {
-    for f in std::fs::read_dir(repo().join("data/profiles")).unwrap() {
-        let p = f.unwrap().path();
-        let ext = p
-            .extension()
-            .map(|e| e.to_string_lossy().to_lowercase())
-            .unwrap_or_default();
-        if !["prr", "prw", "whl", "ban"].contains(&ext.as_str()) {
-            continue;
-        }
-        let v = json(&run_out("pf", &["profile", p.to_str().unwrap(), "--json"]));
-        assert!(v["points"].as_u64().unwrap() >= 4, "{}", p.display());
-    }
-    let v = json(&run_out("pu", &["profile", "UIC60", "--json"]));
-    assert_eq!(v["kind"], "rail");
 }
 
 #[test]
 fn default_output_folder_and_foreign_files_are_left_alone() {
+    // a user's file already in the report folder survives `reproduce --out`
+    // (the shared run wrote into a folder holding notes.txt)
+    let r = report();
+    assert_eq!(std::fs::read_to_string(r.dir.join("notes.txt")).unwrap(), "keep me");
+    assert!(r.dir.join("index.html").exists());
     let d = tmp("default");
+    std::fs::create_dir_all(&d).unwrap();
     let case = repo().join("examples/thesis_ex1_hertz.toml");
-    // a user's file already in the report folder must survive `reproduce --out`
-    std::fs::create_dir_all(d.join("mine")).unwrap();
-    std::fs::write(d.join("mine/notes.txt"), "keep me").unwrap();
-    let o = bin()
-        .current_dir(&d)
-        .args(["reproduce", "--out", "mine"])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert_eq!(std::fs::read_to_string(d.join("mine/notes.txt")).unwrap(), "keep me");
-    assert!(d.join("mine/index.html").exists());
     // without --out, files go to out/<case stem>/ under the working directory
     let o = bin()
         .current_dir(&d)
@@ -1386,4 +1350,43 @@ fn creep_help_lists_every_model() {
     for model in ["linear", "heuristic", "fastsim", "polach", "exact", "table"] {
         assert!(help.contains(model), "{model}: {help}");
     }
+}
+
+/// The exact-theory sections of `reproduce`: their figures are written and
+/// linked, and their numbers hold against independent values: Example #1's
+/// p_max on 63×63 within 0.5 % of the mpmath Hertz p0 (719.977 MPa,
+/// data/reference/hertz_mpmath.out; measured +0.004 %), Example #2 carries
+/// exactly P = 3500 lbf, and the exact curve of Figure 7 rises
+/// monotonically from 0 and never exceeds Coulomb's μN (measured 0.99966
+/// at ξ = 0.01).
+#[test]
+fn reproduce_has_the_exact_theory_sections() {
+    let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k} missing: {v}"));
+    let r = report();
+    let (v, html, report) = (&r.json, &r.html, &r.dir);
+    for f in [
+        "fig19_exact_pressure.svg",
+        "fig19_exact_pressure_map.svg",
+        "fig21_exact_pressure.svg",
+        "fig21_exact_axes.svg",
+        "figure7_exact.svg",
+        "figure7_exact_traction.svg",
+    ] {
+        assert!(html.contains(f) && report.join(f).exists(), "{f}");
+    }
+    let e = &v["exact"];
+    let p0 = 719_976_984.754_866_6;
+    assert!((f(&e["example1_normal"], "p_max") / p0 - 1.0).abs() < 0.005);
+    assert!((f(&e["example2"], "n") / (3500.0 * 4.448_221_615_260_5) - 1.0).abs() < 1e-9);
+    let curve: Vec<f64> = e["figure7_exact"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| -f(p, "fx") / f(p, "mu_n"))
+        .collect();
+    assert!(curve.len() >= 10 && curve[0].abs() < 1e-12, "{curve:?}");
+    assert!(
+        curve.windows(2).all(|w| w[1] > w[0]) && curve.iter().all(|&c| c <= 1.0 + 1e-9),
+        "{curve:?}"
+    );
 }

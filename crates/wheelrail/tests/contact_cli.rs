@@ -395,52 +395,6 @@ fn creep_exact_tends_to_the_linear_theory() {
     std::fs::remove_dir_all(&d).unwrap();
 }
 
-/// The exact-theory sections of `reproduce`: their figures are written and
-/// linked, and their numbers hold against independent values: Example #1's
-/// p_max on 63×63 within 0.5 % of the mpmath Hertz p0 (719.977 MPa,
-/// data/reference/hertz_mpmath.out; measured +0.004 %), Example #2 carries
-/// exactly P = 3500 lbf, and the exact curve of Figure 7 rises
-/// monotonically from 0 and never exceeds Coulomb's μN (measured 0.99966
-/// at ξ = 0.01).
-#[test]
-fn reproduce_has_the_exact_theory_sections() {
-    let d = tmp("reproduce");
-    let report = d.join("report");
-    let o = Command::new(env!("CARGO_BIN_EXE_wheelrail"))
-        .current_dir(repo())
-        .args(["reproduce", "--json", "--out", report.to_str().unwrap()])
-        .output()
-        .unwrap();
-    let v = json(&o);
-    let html = std::fs::read_to_string(report.join("index.html")).unwrap();
-    for f in [
-        "fig19_exact_pressure.svg",
-        "fig19_exact_pressure_map.svg",
-        "fig21_exact_pressure.svg",
-        "fig21_exact_axes.svg",
-        "figure7_exact.svg",
-        "figure7_exact_traction.svg",
-    ] {
-        assert!(html.contains(f) && report.join(f).exists(), "{f}");
-    }
-    std::fs::remove_dir_all(&d).unwrap();
-    let e = &v["exact"];
-    let p0 = 719_976_984.754_866_6;
-    assert!((f(&e["example1_normal"], "p_max") / p0 - 1.0).abs() < 0.005);
-    assert!((f(&e["example2"], "n") / (3500.0 * 4.448_221_615_260_5) - 1.0).abs() < 1e-9);
-    let curve: Vec<f64> = e["figure7_exact"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|p| -f(p, "fx") / f(p, "mu_n"))
-        .collect();
-    assert!(curve.len() >= 10 && curve[0].abs() < 1e-12, "{curve:?}");
-    assert!(
-        curve.windows(2).all(|w| w[1] > w[0]) && curve.iter().all(|&c| c <= 1.0 + 1e-9),
-        "{curve:?}"
-    );
-}
-
 fn mbench(shift: &str, side: &str, extra_contact: &str, extra: &str) -> String {
     let text = std::fs::read_to_string(repo().join("examples/mbench_exact.toml")).unwrap();
     let text = text
