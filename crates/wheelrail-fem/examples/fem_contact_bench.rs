@@ -14,13 +14,12 @@
 //! case, so that VmHWM is that case's peak. Timings in docs/fem.md.
 
 mod common;
-use common::vm_hwm_mib;
+use common::{example1, vm_hwm_mib};
 use std::time::Instant;
-use wheelrail_contact::exact::{solve_normal, Grid, NormalOptions, NormalTarget};
-use wheelrail_contact::literature::{MOAS_EX1_MPMATH_A, MOAS_EX1_MPMATH_B, MOAS_EX1_MPMATH_P0};
-use wheelrail_fem::mesh::{CrossedBodies, MeshOptions, SemiAxes, Size};
-use wheelrail_fem::model::{Condensation, FeContact};
-use wheelrail_fem::{Isotropic, SolverOptions};
+use wheelrail_contact::exact::{solve_normal, NormalOptions, NormalTarget};
+use wheelrail_contact::literature::MOAS_EX1_MPMATH_P0;
+use wheelrail_fem::mesh::{MeshOptions, Size};
+use wheelrail_fem::model::Condensation;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -31,32 +30,12 @@ fn main() {
     } else {
         Condensation::Translated
     };
-    let (a, b) = (MOAS_EX1_MPMATH_A, MOAS_EX1_MPMATH_B);
-    let grid = Grid::new(n, n, -1.15 * a, 1.15 * a, -1.15 * b, 1.15 * b).expect("a valid grid");
     let options = MeshOptions {
         half_length: Size::TimesSemiAxis(half_length),
         ..MeshOptions::default()
     };
-    let bodies = CrossedBodies::moas_example1();
-    let mesher = |g: &Grid| bodies.mesh(g, SemiAxes { a, b }, &options);
-    let steel = Isotropic::default();
     let start = Instant::now();
-    let fe = FeContact::build(
-        &grid,
-        &mesher,
-        (steel, steel),
-        SolverOptions::default(),
-        condensation,
-        &mut |_, _, _| {},
-    )
-    .expect("the FE model builds");
-    let (r1, r2) = (bodies.rolling_radius, bodies.rail_crown.radius_positive_y);
-    let gap: Vec<f64> = (0..grid.len())
-        .map(|k| {
-            let (x, y) = (grid.x(k % n), grid.y(k / n));
-            x * x / (2.0 * r1) + y * y / (2.0 * r2)
-        })
-        .collect();
+    let (fe, gap) = example1(n, &options, condensation);
     let load = 3500.0 * wheelrail_core::units::LBF;
     let t = Instant::now();
     let options = NormalOptions {

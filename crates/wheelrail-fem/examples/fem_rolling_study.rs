@@ -15,19 +15,19 @@
 //! the default block (3.5 a, 4 b, 5 max(a, b)). Results in docs/fem.md.
 
 mod common;
-use common::vm_hwm_mib;
+use common::{example1, vm_hwm_mib};
 use std::time::Instant;
 use wheelrail_contact::creep::Creepage;
 use wheelrail_contact::exact::tangential::{solve_rolling, TangentialOptions};
 use wheelrail_contact::exact::transient::TransientOptions;
-use wheelrail_contact::exact::{solve_normal, Grid, HalfSpace, Influence, NormalOptions, NormalTarget};
+use wheelrail_contact::exact::{solve_normal, HalfSpace, Influence, NormalOptions, NormalTarget};
 use wheelrail_contact::kalker::KalkerCoefficients;
 use wheelrail_contact::literature::{MOAS_EX1_MPMATH_A, MOAS_EX1_MPMATH_B};
 use wheelrail_core::units::{INCH, LBF};
-use wheelrail_fem::mesh::{CrossedBodies, MeshOptions, SemiAxes, Size};
-use wheelrail_fem::model::{Condensation, FeContact};
+use wheelrail_fem::mesh::{MeshOptions, Size};
+use wheelrail_fem::model::Condensation;
 use wheelrail_fem::rolling::{steady, transient, wheel_reactions, RollingContact, TransientStop};
-use wheelrail_fem::{Isotropic, SolverOptions};
+use wheelrail_fem::Isotropic;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -36,34 +36,17 @@ fn main() {
     let do_transient = args.iter().any(|a| a == "transient");
     let do_penalty = args.iter().any(|a| a == "penalty");
     let (a, b) = (MOAS_EX1_MPMATH_A, MOAS_EX1_MPMATH_B);
-    let grid = Grid::new(n, n, -1.15 * a, 1.15 * a, -1.15 * b, 1.15 * b).expect("a valid grid");
     let options = MeshOptions {
         half_length: Size::TimesSemiAxis(3.5 * scale),
         half_width: Size::TimesSemiAxis(4.0 * scale),
         depth: Size::TimesSemiAxis(5.0 * scale),
         ..MeshOptions::default()
     };
-    let bodies = CrossedBodies::moas_example1();
-    let mesher = |g: &Grid| bodies.mesh(g, SemiAxes { a, b }, &options);
-    let steel = Isotropic::default();
     let start = Instant::now();
-    let fe = FeContact::build(
-        &grid,
-        &mesher,
-        (steel, steel),
-        SolverOptions::default(),
-        Condensation::Translated,
-        &mut |_, _, _| {},
-    )
-    .expect("the FE model builds");
+    let (fe, gap) = example1(n, &options, Condensation::Translated);
     let build = start.elapsed().as_secs_f64();
-    let (r1, r2) = (bodies.rolling_radius, bodies.rail_crown.radius_positive_y);
-    let gap: Vec<f64> = (0..grid.len())
-        .map(|k| {
-            let (x, y) = (grid.x(k % n), grid.y(k / n));
-            x * x / (2.0 * r1) + y * y / (2.0 * r2)
-        })
-        .collect();
+    let grid = fe.grid;
+    let steel = Isotropic::default();
     let load = 3500.0 * LBF;
     let mu = 0.65;
     let mu_n = mu * load;

@@ -15,7 +15,7 @@
 
 use crate::material::Isotropic;
 use crate::mesh::MeshOptions;
-use crate::model::{Condensation, FeContact, FeModelError};
+use crate::model::{Condensation, FeContact};
 use crate::solve::SolverOptions;
 use std::sync::{Arc, Mutex};
 use wheelrail_contact::exact::Grid;
@@ -39,15 +39,18 @@ pub struct CacheKey {
 
 /// Built models by key, shared between threads; at most `capacity` kept
 /// (the oldest dropped first: a model of 200k DOF holds ~2 GB of factors).
+/// `T` is what is kept of a model: the whole [`FeContact`] (default), or
+/// less (the creep model keeps only the condensed compliance,
+/// [`crate::creep`]).
 #[derive(Debug)]
-pub struct FeCache {
+pub struct FeCache<T = FeContact> {
     capacity: usize,
-    entries: Mutex<Vec<(CacheKey, Arc<FeContact>)>>,
+    entries: Mutex<Vec<(CacheKey, Arc<T>)>>,
 }
 
-impl FeCache {
+impl<T> FeCache<T> {
     /// An empty cache keeping at most `capacity` models (at least 1).
-    pub fn new(capacity: usize) -> FeCache {
+    pub fn new(capacity: usize) -> FeCache<T> {
         FeCache {
             capacity: capacity.max(1),
             entries: Mutex::new(Vec::new()),
@@ -68,11 +71,7 @@ impl FeCache {
     ///
     /// # Errors
     /// `build`'s error (nothing is cached then).
-    pub fn get_or_build(
-        &self,
-        key: &CacheKey,
-        build: impl FnOnce() -> Result<FeContact, FeModelError>,
-    ) -> Result<Arc<FeContact>, FeModelError> {
+    pub fn get_or_build<E>(&self, key: &CacheKey, build: impl FnOnce() -> Result<T, E>) -> Result<Arc<T>, E> {
         if let Some(hit) = self
             .entries
             .lock()

@@ -42,16 +42,17 @@
 //! this model (`wheelrail table build` with `model = "fem"`; the patch
 //! changes with every Newton step, a table does not).
 
-use crate::cache::CacheKey;
+use crate::cache::{CacheKey, FeCache};
 use crate::material::Isotropic;
 use crate::mesh::{CrossedBodies, Crown, MeshOptions, SemiAxes, Size};
 use crate::model::{Condensation, FeContact, FeModelError};
 use crate::rolling::{steady_on, RollingContact};
 use crate::solve::SolverOptions;
-use rayon::prelude::*;
-use std::sync::{Arc, Mutex};
-use wheelrail_contact::creep::table::build::{BuildError, OnPoint, PointSource, Query, REFERENCE};
-use wheelrail_contact::creep::{ContactPatch, CreepForces, CreepInput, CreepModel, Creepage, EllipticPatch};
+use std::sync::Arc;
+use wheelrail_contact::creep::table::build::{
+    evaluate_tasks, normalised_forces, patch_groups, BuildError, OnPoint, PointSource, Query, REFERENCE,
+};
+use wheelrail_contact::creep::{ContactPatch, CreepForces, CreepInput, CreepModel, EllipticPatch};
 use wheelrail_contact::error::CreepError;
 use wheelrail_contact::exact::gap;
 use wheelrail_contact::exact::model::hertz_gap_coefficients;
@@ -73,51 +74,8 @@ pub struct FeCreep {
     pub solver: SolverOptions,
     /// the solvers' options of the contact problem
     pub options: TransientOptions,
-    /// the condensed compliances built, per patch geometry, shared
-    pub cache: Arc<ComplianceCache>,
-}
-
-/// The condensed compliances of [`FeCreep`] per patch geometry (all kept).
-#[derive(Debug, Default)]
-pub struct ComplianceCache {
-    entries: Mutex<Vec<(CacheKey, Arc<DenseCompliance>)>>,
-}
-
-impl ComplianceCache {
-    /// Number of compliances held.
-    pub fn len(&self) -> usize {
-        self.entries.lock().unwrap_or_else(|p| p.into_inner()).len()
-    }
-
-    /// True if none is held.
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-
-    fn get_or_build(
-        &self,
-        key: &CacheKey,
-        build: impl FnOnce() -> Result<FeContact, FeModelError>,
-    ) -> Result<Arc<DenseCompliance>, FeModelError> {
-        let find =
-            |e: &Vec<(CacheKey, Arc<DenseCompliance>)>| e.iter().find(|(k, _)| k == key).map(|(_, c)| Arc::clone(c));
-        if let Some(hit) = find(&self.entries.lock().unwrap_or_else(|p| p.into_inner())) {
-            return Ok(hit);
-        }
-        // built outside the lock (seconds); the factors and the coupling
-        // blocks are dropped here (module docs, "Uncoupled")
-        let fe = build()?;
-        let compliance = Arc::new(
-            DenseCompliance::from_blocks(fe.grid, fe.compliance.nn().to_vec(), fe.compliance.tt().to_vec(), None)
-                .map_err(FeModelError::Compliance)?,
-        );
-        let mut entries = self.entries.lock().unwrap_or_else(|p| p.into_inner());
-        if let Some(hit) = find(&entries) {
-            return Ok(hit);
-        }
-        entries.push((key.clone(), Arc::clone(&compliance)));
-        Ok(compliance)
-    }
+    /// the condensed compliances built, per patch geometry, shared (all kept)
+    pub cache: Arc<FeCache<DenseCompliance>>,
 }
 
 impl FeCreep {
@@ -146,7 +104,7 @@ impl FeCreep {
                 },
                 ..TransientOptions::default()
             },
-            cache: Arc::new(ComplianceCache::default()),
+            cache: Arc::new(FeCache::new(usize::MAX)),
         }
     }
 
@@ -194,14 +152,18 @@ impl FeCreep {
             .cache
             .get_or_build(&key, || {
                 let mesher = |g: &Grid| bodies.mesh(g, semi, &self.mesh);
-                FeContact::build(
+                let fe = FeContact::build(
                     &grid,
                     &mesher,
                     (material, material),
                     self.solver,
                     Condensation::Translated,
                     &mut |_, _, _| {},
-                )
+                )?;
+                // the factors and the coupling blocks are dropped here
+                // (module docs, "Uncoupled")
+                DenseCompliance::from_blocks(fe.grid, fe.compliance.nn().to_vec(), fe.compliance.tt().to_vec(), None)
+                    .map_err(FeModelError::Compliance)
             })
             .map_err(|err| external(err.to_string()))?;
         Ok((fe, gap))
@@ -273,60 +235,29 @@ pub struct FeSource {
     pub model: FeCreep,
 }
 
-impl FeSource {
-    fn one(&self, q: &Query) -> Result<[f64; 3], BuildError> {
-        let fail = |source| BuildError::Model {
-            nu: q.nu,
-            ratio: q.ratio,
-            ux: q.u.ux,
-            uy: q.u.uy,
-            uf: q.u.uf,
-            source,
-        };
-        let (_, _, _, mu) = REFERENCE;
-        let patch = table_patch(q.nu, q.ratio).map_err(fail)?;
-        let (n, g, c) = (patch.normal_load, patch.shear_modulus, (patch.a * patch.b).sqrt());
-        let k = mu * n / (g * c * c);
-        let creepage = Creepage::new(k * q.u.ux, k * q.u.uy, k * q.u.uf / c);
-        let f = self
-            .model
-            .forces(&CreepInput::ellipse(patch, mu, creepage))
-            .map_err(fail)?;
-        let mz = f.mz.unwrap_or(f64::NAN);
-        Ok([f.fx / (mu * n), f.fy / (mu * n), mz / (mu * n * c)])
-    }
-}
-
 impl PointSource for FeSource {
     fn evaluate(&self, queries: &[Query], done: &OnPoint) -> Result<Vec<[f64; 3]>, BuildError> {
         // one task per (ν, a/b): the FE model is built once per patch
-        let mut groups: Vec<((u64, u64), Vec<usize>)> = Vec::new();
-        for (k, q) in queries.iter().enumerate() {
-            let key = (q.nu.to_bits(), q.ratio.to_bits());
-            match groups.iter_mut().find(|(g, _)| *g == key) {
-                Some((_, v)) => v.push(k),
-                None => groups.push((key, vec![k])),
-            }
-        }
-        type TaskResult = Result<Vec<(usize, [f64; 3])>, BuildError>;
-        let results: Vec<TaskResult> = groups
-            .par_iter()
-            .map(|(_, task)| {
-                let mut out = Vec::with_capacity(task.len());
-                for &k in task {
-                    let v = self.one(&queries[k])?;
-                    done(&queries[k], &v);
-                    out.push((k, v));
-                }
-                Ok(out)
-            })
-            .collect();
-        let mut values = vec![[f64::NAN; 3]; queries.len()];
-        for r in results {
-            for (k, v) in r? {
-                values[k] = v;
-            }
-        }
-        Ok(values)
+        let groups = patch_groups(queries);
+        let tasks: Vec<&[usize]> = groups.iter().map(Vec::as_slice).collect();
+        evaluate_tasks(
+            queries,
+            &tasks,
+            done,
+            || Ok(()),
+            |_, q| {
+                let (_, _, _, mu) = REFERENCE;
+                let patch = table_patch(q.nu, q.ratio).map_err(|source| BuildError::Model {
+                    nu: q.nu,
+                    ratio: q.ratio,
+                    ux: q.u.ux,
+                    uy: q.u.uy,
+                    uf: q.u.uf,
+                    source,
+                })?;
+                let c = (patch.a * patch.b).sqrt();
+                normalised_forces(&self.model, q, patch, c, mu)
+            },
+        )
     }
 }

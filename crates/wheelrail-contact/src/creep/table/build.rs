@@ -298,40 +298,108 @@ pub const REFERENCE: (f64, f64, f64, f64) = (0.006, 1e5, 8e10, 0.3);
 impl ModelSource {
     fn one(&self, model: &dyn crate::creep::CreepModel, q: &Query) -> Result<[f64; 3], BuildError> {
         let (c, n, g, mu) = REFERENCE;
-        let fail = |source| BuildError::Model {
-            nu: q.nu,
-            ratio: q.ratio,
-            ux: q.u.ux,
-            uy: q.u.uy,
-            uf: q.u.uf,
-            source,
-        };
         let r = q.ratio.sqrt();
-        let patch = EllipticPatch::new(c * r, c / r, n, g, q.nu).map_err(fail)?;
-        let k = mu * n / (g * c * c);
-        let creepage = Creepage::new(k * q.u.ux, k * q.u.uy, k * q.u.uf / c);
-        let f = model.forces(&CreepInput::ellipse(patch, mu, creepage)).map_err(fail)?;
-        let mz = f.mz.ok_or(BuildError::NoSpinMoment {
-            nu: q.nu,
-            ratio: q.ratio,
-        })?;
-        Ok([f.fx / (mu * n), f.fy / (mu * n), mz / (mu * n * c)])
+        let patch = EllipticPatch::new(c * r, c / r, n, g, q.nu).map_err(|e| model_error(q, e))?;
+        normalised_forces(model, q, patch, c, mu)
     }
+}
+
+/// [`BuildError::Model`] of a query.
+fn model_error(q: &Query, source: CreepError) -> BuildError {
+    BuildError::Model {
+        nu: q.nu,
+        ratio: q.ratio,
+        ux: q.u.ux,
+        uy: q.u.uy,
+        uf: q.u.uf,
+        source,
+    }
+}
+
+/// The normalised forces (fx, fy, mz) = (Fx, Fy)/(μN), Mz/(μN c) of
+/// `model` at the query's normalised creepage on `patch` (of the query's
+/// ν and a/b, c = √(ab) as the caller has it) with friction μ: the
+/// creepage is υ scaled by μN/(G c²) (1/c more for the spin,
+/// [`super::param`]).
+///
+/// # Errors
+/// [`BuildError::Model`] with the model's error;
+/// [`BuildError::NoSpinMoment`] for a model without Mz.
+pub fn normalised_forces(
+    model: &dyn crate::creep::CreepModel,
+    q: &Query,
+    patch: EllipticPatch,
+    c: f64,
+    mu: f64,
+) -> Result<[f64; 3], BuildError> {
+    let (n, g) = (patch.normal_load, patch.shear_modulus);
+    let k = mu * n / (g * c * c);
+    let creepage = Creepage::new(k * q.u.ux, k * q.u.uy, k * q.u.uf / c);
+    let f = model
+        .forces(&CreepInput::ellipse(patch, mu, creepage))
+        .map_err(|e| model_error(q, e))?;
+    let mz = f.mz.ok_or(BuildError::NoSpinMoment {
+        nu: q.nu,
+        ratio: q.ratio,
+    })?;
+    Ok([f.fx / (mu * n), f.fy / (mu * n), mz / (mu * n * c)])
+}
+
+/// The indices of `queries` grouped by patch (ν, a/b), the groups in the
+/// order first seen, the given order inside a group.
+pub fn patch_groups(queries: &[Query]) -> Vec<Vec<usize>> {
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    let mut index: HashMap<(u64, u64), usize> = HashMap::new();
+    for (k, q) in queries.iter().enumerate() {
+        let g = *index.entry((q.nu.to_bits(), q.ratio.to_bits())).or_insert_with(|| {
+            groups.push(Vec::new());
+            groups.len() - 1
+        });
+        groups[g].push(k);
+    }
+    groups
+}
+
+/// Evaluates `tasks` (lists of indices into `queries`) in parallel (rayon),
+/// each with its own context from `init` (a model built per task), its
+/// points in the order given by `one`, calling `done` as each is finished;
+/// the values in the order of `queries`.
+///
+/// # Errors
+/// The first error of `init` or `one`.
+pub fn evaluate_tasks<M>(
+    queries: &[Query],
+    tasks: &[&[usize]],
+    done: &OnPoint,
+    init: impl Fn() -> Result<M, BuildError> + Sync,
+    one: impl Fn(&M, &Query) -> Result<[f64; 3], BuildError> + Sync,
+) -> Result<Vec<[f64; 3]>, BuildError> {
+    type TaskResult = Result<Vec<(usize, [f64; 3])>, BuildError>;
+    let results: Vec<TaskResult> = tasks
+        .par_iter()
+        .map(|task| {
+            let context = init()?;
+            let mut out = Vec::with_capacity(task.len());
+            for &k in task.iter() {
+                let v = one(&context, &queries[k])?;
+                done(&queries[k], &v);
+                out.push((k, v));
+            }
+            Ok(out)
+        })
+        .collect();
+    let mut values = vec![[f64::NAN; 3]; queries.len()];
+    for r in results {
+        for (k, v) in r? {
+            values[k] = v;
+        }
+    }
+    Ok(values)
 }
 
 impl PointSource for ModelSource {
     fn evaluate(&self, queries: &[Query], done: &OnPoint) -> Result<Vec<[f64; 3]>, BuildError> {
-        // group by patch, keeping the given order inside a group
-        let mut groups: Vec<((u64, u64), Vec<usize>)> = Vec::new();
-        let mut index: HashMap<(u64, u64), usize> = HashMap::new();
-        for (k, q) in queries.iter().enumerate() {
-            let key = (q.nu.to_bits(), q.ratio.to_bits());
-            let g = *index.entry(key).or_insert_with(|| {
-                groups.push((key, Vec::new()));
-                groups.len() - 1
-            });
-            groups[g].1.push(k);
-        }
+        let groups = patch_groups(queries);
         // split big groups so that both cores stay busy at the end. The
         // chunking must not depend on the thread count: each task warm-starts
         // the model from its previous point, so a chunk boundary changes the
@@ -339,28 +407,14 @@ impl PointSource for ModelSource {
         // core on two cores, keeps the tables bit-identical for any
         // RAYON_NUM_THREADS)
         let chunk = (queries.len() / 8).max(16);
-        let tasks: Vec<&[usize]> = groups.iter().flat_map(|(_, v)| v.chunks(chunk)).collect();
-        type TaskResult = Result<Vec<(usize, [f64; 3])>, BuildError>;
-        let results: Vec<TaskResult> = tasks
-            .par_iter()
-            .map(|task| {
-                let model = self.spec.build().map_err(|e| BuildError::Source(e.to_string()))?;
-                let mut out = Vec::with_capacity(task.len());
-                for &k in task.iter() {
-                    let v = self.one(model.as_ref(), &queries[k])?;
-                    done(&queries[k], &v);
-                    out.push((k, v));
-                }
-                Ok(out)
-            })
-            .collect();
-        let mut values = vec![[f64::NAN; 3]; queries.len()];
-        for r in results {
-            for (k, v) in r? {
-                values[k] = v;
-            }
-        }
-        Ok(values)
+        let tasks: Vec<&[usize]> = groups.iter().flat_map(|v| v.chunks(chunk)).collect();
+        evaluate_tasks(
+            queries,
+            &tasks,
+            done,
+            || self.spec.build().map_err(|e| BuildError::Source(e.to_string())),
+            |model, q| self.one(model.as_ref(), q),
+        )
     }
 }
 
