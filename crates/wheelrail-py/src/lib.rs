@@ -308,6 +308,26 @@ fn error_text(e: &anyhow::Error) -> String {
     text
 }
 
+/// For the overhead benchmark (bench/overhead.py): the wall-clock seconds
+/// of each of `repeats` runs of `study` on the case file `path` in Rust
+/// alone (read, validate, solve; no Python objects), with the GIL released.
+#[pyfunction]
+fn time_study(py: Python<'_>, study: &str, path: PathBuf, repeats: usize) -> PyResult<Vec<f64>> {
+    let kind = Study::from_name(study).ok_or_else(|| PyValueError::new_err(format!("unknown study '{study}'")))?;
+    py.detach(move || {
+        (0..repeats)
+            .map(|_| {
+                let start = std::time::Instant::now();
+                let case = wheelrail_case::read_case(&path)?;
+                let outcome = kind.run(&case)?;
+                std::hint::black_box(outcome);
+                Ok(start.elapsed().as_secs_f64())
+            })
+            .collect::<Result<Vec<f64>, CaseError>>()
+    })
+    .map_err(to_py_err)
+}
+
 /// The compiled half of the Python package `wheelrail` (see its docstrings
 /// and docs/python.md).
 #[pymodule]
@@ -322,5 +342,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(is_text, m)?)?;
     m.add_function(wrap_pyfunction!(dict_to_toml, m)?)?;
     m.add_function(wrap_pyfunction!(profile_points, m)?)?;
+    m.add_function(wrap_pyfunction!(time_study, m)?)?;
     Ok(())
 }
