@@ -6,6 +6,7 @@
 
 mod args;
 mod case;
+mod columnar;
 mod commands;
 mod models;
 mod output;
@@ -94,12 +95,46 @@ enum Command {
         #[command(subcommand)]
         action: TableAction,
     },
+    /// A curving study over the product of wheel profiles, rail profiles and case keys (a study file's batch section), in parallel, resumable, shardable; `batch merge` joins shards.
+    #[command(args_conflicts_with_subcommands = true)]
+    Batch {
+        /// Study file: a case file with a batch section (see docs/batch.md)
+        study: Option<PathBuf>,
+        /// Run the K-th of N disjoint parts (cluster job arrays), e.g. 2/8
+        #[arg(long, value_name = "K/N", value_parser = commands::batch::parse_shard)]
+        shard: Option<commands::batch::Shard>,
+        /// Output directory (default `out/<study name>/`); the journal of a
+        /// resumable run is `<DIR>.journal`.
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Print the summary (batch.json) on stdout.
+        #[arg(long)]
+        json: bool,
+        #[command(subcommand)]
+        action: Option<BatchAction>,
+    },
     /// Regenerate every thesis example the program can compute, as an HTML report.
     Reproduce {
         /// Output directory of the report (default: out/report)
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
         /// Also print the report's numbers as one JSON document on stdout.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum BatchAction {
+    /// Join the output folders of all N shards of one study into the files an unsharded run writes.
+    Merge {
+        /// the shards' output folders
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Output directory of the merged files
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// Print the merged summary (batch.json) on stdout.
         #[arg(long)]
         json: bool,
     },
@@ -164,6 +199,19 @@ fn main() -> ExitCode {
             TableAction::Build { case, json, out } => commands::table::run_build(&case, out, json),
             TableAction::Check { case, table, json, out } => commands::table::run_check(&case, &table, out, json),
             TableAction::Show { file, json } => commands::table::run_show(&file, json),
+        },
+        Command::Batch {
+            study,
+            shard,
+            out,
+            json,
+            action,
+        } => match (action, study) {
+            (Some(BatchAction::Merge { dirs, out, json }), _) => commands::batch::merge(&dirs, &out, json),
+            (None, Some(study)) => commands::batch::run(&study, shard, out, json),
+            (None, None) => Err(anyhow::anyhow!(
+                "give a study file (wheelrail batch STUDY.toml) or merge shards (wheelrail batch merge DIR... --out DIR)"
+            )),
         },
         Command::Reproduce { out, json } => commands::reproduce::run(out, json),
     };

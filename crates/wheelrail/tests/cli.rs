@@ -568,8 +568,9 @@ fn every_shipped_example_runs_with_its_command() {
             continue;
         }
         let text = std::fs::read_to_string(&path).unwrap();
-        // the [fem] examples run in fem_cli.rs, which checks each one's claims
-        if text.contains("\n[fem]") {
+        // the [fem] examples run in fem_cli.rs, which checks each one's
+        // claims, and the [batch] study files in batch_cli.rs and reproduce
+        if text.contains("\n[fem]") || text.contains("\n[batch]") {
             continue;
         }
         let command = if text.contains("[contact]") {

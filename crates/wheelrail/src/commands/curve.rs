@@ -20,133 +20,26 @@
 //!
 //! | file | holds |
 //! |---|---|
-//! | `curve.rs` | case → [`Prepared`] (contact table, curving geometry, the built creep model) → [`solve_all`] → [`run`] |
-//! | [`case`] | the raw `[curving]` sections and their validation into [`CurveCase`]; the operating points come from `wheelrail_curving::operating` |
-//! | [`output`] | [`PointOut`] per point (`--json`), `curve.csv` |
+//! | `wheelrail_case::curve` | the study: case → `Prepared` → `solve_all` → `PointOut` per point (`--json`), `curve.csv` |
+//! | `curve.rs` | [`run`]: progress, exit status, files, text |
 //! | [`plot`] | the SVG panels against the swept variable and against cant deficiency |
 
-pub mod case;
-pub mod output;
 pub mod plot;
 
-pub use case::{load_case, CurveCase, RawCurving};
-pub use output::{point_out, points_csv, PointOut};
 pub use plot::{outputs, panels};
-pub use wheelrail_curving::{Sweep as CurveSweep, SweepVariable};
+pub use wheelrail_case::curve::*;
 
 use crate::case::CaseFile;
 use crate::output::say;
 use crate::CommonArgs;
-use anyhow::{anyhow, bail, Context, Result};
+use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use output::wheel_contacts;
 use std::path::Path;
-use wheelrail_contact::creep::{CreepModel, ExactSpec, ModelSpec};
-use wheelrail_contact::exact::NormalOptions;
-use wheelrail_contact::problem::ProblemOptions;
+use wheelrail_case::curve::output::wheel_contacts;
+use wheelrail_contact::creep::ModelSpec;
 use wheelrail_core::fmt::Sig;
-use wheelrail_curving::{
-    CurvingError, CurvingGeometry, CurvingProblem, CurvingSolution, NewtonOptions, Operating, PatchSource,
-    ProfilePatches, Terms, Validity, WheelsetLoad,
-};
-use wheelrail_geometry::{contact_table, ContactSolver, GapOptions, Side};
-
-/// The solver's inputs built from a case: contact geometry and creep model.
-pub struct Prepared {
-    /// the branches of the contact table with their Hertz ellipses
-    pub geometry: CurvingGeometry,
-    /// the creep model
-    pub model: Box<dyn CreepModel>,
-    /// Newton's options
-    pub newton: NewtonOptions,
-    /// x_f toward the left and the right \[m\]
-    pub x_f: (Option<f64>, Option<f64>),
-    /// each contact's patch from the profiles (`contact_patch = "profiles"`)
-    pub patches: Option<ProfilePatches>,
-}
-
-impl CurveCase {
-    /// Computes the contact table and the curving geometry and builds the model.
-    pub fn prepare(&self) -> Result<Prepared> {
-        let g = &self.geometry;
-        let solver =
-            ContactSolver::new(&g.wheelset, &g.track, g.search.clone()).context("setting up the contact search")?;
-        let table = contact_table(&solver, &g.table).context("the contact-geometry table")?;
-        let x_f = (table.x_f_left, table.x_f_right);
-        let geometry =
-            CurvingGeometry::new(&solver, &table, &self.materials).context("the curving geometry (branches, Hertz)")?;
-        let c = &self.curving;
-        // profile patches: the exact model starts each rolling solve from the
-        // last traction on the contact's kept grid, and accepts contact at the
-        // grid's edges (checked by the patches, which know the surface's ends)
-        let (spec, patches) = match (&c.model, c.profile_patches) {
-            (ModelSpec::Exact(e), true) => {
-                let e = ExactSpec {
-                    warm_start: true,
-                    normal: NormalOptions {
-                        allow_edge_contact: true,
-                        ..e.normal
-                    },
-                    ..*e
-                };
-                let options = ProblemOptions {
-                    nx: e.grid.nx,
-                    ny: e.grid.ny,
-                    normal: e.normal,
-                    tangential: e.tangential,
-                    ..ProblemOptions::default()
-                };
-                let patches = ProfilePatches::new(solver.clone(), GapOptions::default(), options, self.materials);
-                (ModelSpec::Exact(e), Some(patches))
-            }
-            (spec, _) => (spec.clone(), None),
-        };
-        // checked against its keys when read
-        let model = spec.build().map_err(|e| anyhow!("[curving.{}]: {e}", c.model.name()))?;
-        let mut newton = NewtonOptions::default();
-        if let Some(t) = c.tolerance {
-            newton.step_tolerance = t;
-        }
-        if let Some(n) = c.max_iterations {
-            newton.max_iterations = n;
-        }
-        if let Some(h) = c.jacobian_step {
-            newton.jacobian_step = h;
-        }
-        Ok(Prepared {
-            geometry,
-            model,
-            newton,
-            x_f,
-            patches,
-        })
-    }
-}
-
-/// Solves every operating point of a prepared case, in order, each from
-/// the last converged one; `tick` after each point.
-pub fn solve_all(
-    case: &CurveCase,
-    prepared: &Prepared,
-    tick: &mut dyn FnMut(usize),
-) -> Vec<(Operating, Result<CurvingSolution, CurvingError>)> {
-    let problem = CurvingProblem {
-        geometry: &prepared.geometry,
-        load: WheelsetLoad::new(case.curving.axle_load),
-        friction: case.curving.friction,
-        model: prepared.model.as_ref(),
-        newton: prepared.newton,
-        terms: Terms::default(),
-        validity: Validity::default(),
-        patches: match &prepared.patches {
-            Some(p) => PatchSource::Profiles(p),
-            None => PatchSource::Hertz,
-        },
-    };
-    let ops = case.operating_points();
-    let results = wheelrail_curving::sweep(&problem, &ops, tick);
-    ops.into_iter().zip(results).collect()
-}
+use wheelrail_curving::CurvingError;
+use wheelrail_geometry::Side;
 
 /// A progress bar on a terminal for runs expected to take more than about a second.
 fn progress_bar(case: &CurveCase, n: usize) -> ProgressBar {
@@ -169,21 +62,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
     let file = CaseFile::load(path)?;
     let case = load_case(&file)?;
     let prepared = case.prepare().with_context(|| file.path.display().to_string())?;
-    let outer = case.outer_side();
-    let outer_x_f = match outer {
-        Side::Left => prepared.x_f.0,
-        Side::Right => prepared.x_f.1,
-    };
-    if outer_x_f.is_none() {
-        let (lo, hi) = prepared.geometry.range();
-        eprintln!(
-            "warning: {}: no flange contact of the {outer} (outer) wheel within the table's shifts {:.2} … {:.2} mm; a point that pushes the wheelset beyond them will not converge: extend [geometry] {}",
-            file.path.display(),
-            lo * 1e3,
-            hi * 1e3,
-            if outer == Side::Left { "shift_max" } else { "shift_min" }
-        );
-    }
+    warn_no_flange_contact(&file, &case, &prepared);
     let n = case.operating_points().len();
     let bar = progress_bar(&case, n);
     let results = solve_all(&case, &prepared, &mut |_| bar.inc(1));
@@ -218,28 +97,7 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
             points.len()
         );
     }
-    for p in &failed {
-        eprintln!(
-            "warning: {}: the point V = {:.4} m/s, R = {} m (φ_D = {:.5} rad) did not converge: {}",
-            file.path.display(),
-            p.speed,
-            p.radius.map(|r| format!("{r:.3}")).unwrap_or_else(|| "inf".into()),
-            p.cant_deficiency,
-            p.reason.as_deref().unwrap_or("")
-        );
-    }
-    let cut: Vec<&PointOut> = points
-        .iter()
-        .filter(|p| p.converged && p.contacts.iter().any(|c| c.cut_contact))
-        .collect();
-    if let Some(first) = cut.first() {
-        eprintln!(
-            "warning: {}: at {} point(s) (the first at R = {} m) a contact patch reaches the cut toward the next contact region of its wheel: the two regions would join into one conformal patch, which one plane per region cuts off there (\"cut_contact\": true in the JSON; docs/curving.md §11)",
-            file.path.display(),
-            cut.len(),
-            first.radius.map(|r| format!("{r:.3}")).unwrap_or_else(|| "inf".into()),
-        );
-    }
+    warn_points(&file, &points);
     let files = outputs(&case, &prepared, &points)?;
     let dir = common.out_dir(&path.to_string_lossy());
     let written = files.write(&dir)?;
@@ -259,12 +117,6 @@ pub fn run(path: &Path, common: &CommonArgs) -> Result<()> {
         );
     }
     Ok(())
-}
-
-/// The exit-status rule of a run: more than half of its points failed
-/// (README, docs/case-files.md). Then `curve` exits 1, its output written.
-pub fn more_than_half_failed(failed: usize, points: usize) -> bool {
-    2 * failed > points
 }
 
 fn print_text(case: &CurveCase, prepared: &Prepared, points: &[PointOut]) {

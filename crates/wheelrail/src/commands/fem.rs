@@ -19,13 +19,13 @@
 
 use crate::case::CaseFile;
 use crate::commands::contact::{self, one_of, ContactCase, GapKind, PatchResult, Problem};
-use crate::commands::fem_rolling::{self, RawFemRolling, RollingRun, RollingSpec};
+use crate::commands::fem_rolling::{self, RollingRun, RollingSpec};
 use crate::commands::geometry;
 use crate::output::{csv_string, say, Outputs};
 use crate::plot::{stacked_svg, Panel, Series};
 use crate::CommonArgs;
 use anyhow::{anyhow, bail, Context, Result};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use std::path::Path;
 use std::time::Instant;
 use wheelrail_contact::exact::{solve_normal, Compliance, Grid, NormalSolution, NormalTarget};
@@ -38,36 +38,6 @@ use wheelrail_fem::stress::{principal_stresses, von_mises};
 use wheelrail_fem::vtk::{write_vtu, Field};
 use wheelrail_fem::{Isotropic, Ordering, SolverOptions};
 use wheelrail_geometry::ContactSolver;
-
-/// `[fem]`: the finite-element meshes and solver.
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawFem {
-    /// `"hex20"` (default, the thesis' element) or `"hex8"` (a cross-check)
-    pub element: Option<String>,
-    /// block half-length along x (arc length on the wheel), a length
-    pub half_length: Option<RawQuantity>,
-    /// the same as a multiple of the contact semi-axis a (default 3.5)
-    pub half_length_in_a: Option<f64>,
-    /// block half-width along y, a length
-    pub half_width: Option<RawQuantity>,
-    /// the same as a multiple of the semi-axis b (default 4)
-    pub half_width_in_b: Option<f64>,
-    /// block depth below the contact surface, a length
-    pub depth: Option<RawQuantity>,
-    /// the same as a multiple of max(a, b) (default 5)
-    pub depth_in_semi_axes: Option<f64>,
-    /// growth ratio of the graded elements (default 2)
-    pub growth: Option<f64>,
-    /// element faces per grid cell along x and y: 1 (default) or 2
-    pub faces_per_cell: Option<usize>,
-    /// `"translated"` (default) or `"direct"`
-    pub condensation: Option<String>,
-    /// `"nested_dissection"` (default) or `"amd"`
-    pub ordering: Option<String>,
-    /// `[fem.rolling]`: the rolling runs of a `problem = "rolling"` case
-    pub rolling: Option<RawFemRolling>,
-}
 
 /// A validated `fem` case.
 pub struct FemCase {

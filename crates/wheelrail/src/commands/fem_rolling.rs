@@ -16,8 +16,9 @@ use crate::commands::contact::{self, Problem};
 use crate::output::{csv_string, Outputs};
 use crate::plot::{stacked_svg, Panel, Series};
 use anyhow::{anyhow, bail, Result};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use std::time::Instant;
+pub use wheelrail_case::fem::RawFemRolling;
 use wheelrail_contact::creep::{Creepage, MAX_CREEPAGE};
 use wheelrail_contact::exact::coupled::CoupledSolution;
 use wheelrail_contact::exact::tangential::{solve_rolling, ElementState, TangentialSolution};
@@ -26,28 +27,10 @@ use wheelrail_contact::exact::{Compliance, CoupledOptions, ExactError, NormalOpt
 use wheelrail_contact::problem::NormalPatch;
 use wheelrail_core::fmt::Sig;
 use wheelrail_core::units::{INCH, LBF};
-use wheelrail_core::{Dimension, RawQuantity};
+use wheelrail_core::Dimension;
 use wheelrail_fem::model::FeContact;
 use wheelrail_fem::rolling::{steady, transient, wheel_reactions, RollingContact, TransientHistory, TransientStop};
 use wheelrail_fem::vtk::{write_pvd, write_quads_vtu, Field};
-
-/// `[fem.rolling]`.
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawFemRolling {
-    /// longitudinal creepages, one run each (default: `[contact] xi`)
-    pub xi: Option<Vec<RawQuantity>>,
-    /// also roll from rest in increments (the thesis' RBC); default true
-    pub transient: Option<bool>,
-    /// grid cells rolled per increment (default 1)
-    pub cells_per_increment: Option<usize>,
-    /// at most this many increments (default 400)
-    pub max_increments: Option<usize>,
-    /// an increment changing Fx, Fy by at most this fraction of μN ends the history (default 1e-6)
-    pub steady_tolerance: Option<f64>,
-    /// penalty stiffnesses in stick per unit area, each one steady run (Table 1)
-    pub stiffness_in_stick: Option<Vec<RawQuantity>>,
-}
 
 /// A validated rolling specification.
 #[derive(Clone, Debug)]

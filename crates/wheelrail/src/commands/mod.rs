@@ -1,5 +1,6 @@
 //! One module per subcommand.
 
+pub mod batch;
 pub mod contact;
 pub mod creep;
 pub mod curve;
@@ -12,6 +13,7 @@ pub mod reproduce;
 pub mod reproduce_curving;
 pub mod reproduce_exact;
 pub mod reproduce_fem;
+pub mod reproduce_fleet;
 pub mod reproduce_patches;
 pub mod reproduce_table;
 pub mod table;

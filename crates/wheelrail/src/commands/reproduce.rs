@@ -121,7 +121,7 @@ struct GeometrySummary {
 
 pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     let dir = out.unwrap_or_else(|| PathBuf::from("out/report"));
-    let steps = 9;
+    let steps = 10;
     let bar = ProgressBar::new(steps)
         .with_style(ProgressStyle::with_template("{spinner} [{pos}/{len}] {msg}").expect("static template"));
 
@@ -166,6 +166,10 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
         crate::commands::reproduce_fem::curving_compute().context("curving on finite-element creep forces")?;
     bar.inc(1);
 
+    bar.set_message("a fleet study: wheel and rail profiles of data/profiles, radius sweeps");
+    let fleet = crate::commands::reproduce_fleet::compute().context("the fleet study")?;
+    bar.inc(1);
+
     bar.set_message("writing the report");
     let mut files = Outputs::default();
     let mut report = Report::default();
@@ -190,6 +194,7 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
         .context("the creep table against the exact theory")?;
     crate::commands::reproduce_fem::curving_section(&fem_curving, &table_results, &mut report, &mut files)
         .context("curving on finite-element creep forces")?;
+    crate::commands::reproduce_fleet::section(&fleet, &mut report, &mut files).context("the fleet study")?;
     later_section(&mut report);
     let html = report.html(
         "wheelrail: the examples of Moas (1987), reproduced",

@@ -1,7 +1,7 @@
 //! The records of a run: one [`PointOut`] per operating point (what
 //! `--json` prints) and `curve.csv`.
 
-use crate::output::format_number;
+use crate::numbers::format_number;
 use anyhow::{anyhow, Result};
 use serde::Serialize;
 use wheelrail_curving::{ContactKind, CurvingError, CurvingSolution, Operating, STANDARD_GRAVITY};
@@ -110,11 +110,11 @@ fn finite(v: f64) -> Option<f64> {
 }
 
 /// The record of one point: a solution with a number that is not finite
-/// (found by the output boundary's check, [`crate::output::non_finite`]) is
+/// (found by the output boundary's check, [`crate::finite::non_finite`]) is
 /// a failed point whose reason names the quantity, never a row of NaN.
 pub fn point_out(op: &Operating, result: &Result<CurvingSolution, CurvingError>) -> PointOut {
     let p = record(op, result);
-    let Some((path, v)) = crate::output::non_finite(&p) else {
+    let Some((path, v)) = crate::finite::non_finite(&p) else {
         return p;
     };
     PointOut {
@@ -253,43 +253,58 @@ fn record(op: &Operating, result: &Result<CurvingSolution, CurvingError>) -> Poi
 
 /// The contacts of a wheel, in the solver's order (inner point first on a
 /// two-point wheel).
-pub(super) fn wheel_contacts(p: &PointOut, wheel: Side) -> Vec<&ContactOut> {
+pub fn wheel_contacts(p: &PointOut, wheel: Side) -> Vec<&ContactOut> {
     p.contacts.iter().filter(|c| c.wheel == wheel).collect()
 }
 
-pub(super) fn kind_name(k: ContactKind) -> &'static str {
+pub fn kind_name(k: ContactKind) -> &'static str {
     match k {
         ContactKind::Tread => "tread",
         ContactKind::Flange => "flange",
     }
 }
 
-/// `curve.csv`: one row per point; per wheel two contact slots (the
-/// second empty in single-point contact); empty cells where there is no value.
-pub fn points_csv(points: &[PointOut]) -> Result<String> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    let mut header: Vec<String> = [
-        "speed_m_s",
-        "radius_m",
-        "cant_deficiency_rad",
-        "x_m",
-        "yaw_rad",
-        "spin_change_rad_s",
-        "angle_of_attack_rad",
-        "roll_rad",
-        "regime",
-        "two_point",
-        "converged",
-        "iterations",
-        "residual_max",
+/// The type of a column of `curve.csv` (and of `wheelrail batch`'s
+/// tables): how its text cells read back and what Parquet stores.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ColumnKind {
+    /// a number (an empty cell: no value); `inf` for tangent track's radius
+    Float,
+    /// a whole number ≥ 0 (an empty cell: no value)
+    Int,
+    /// `true` / `false`
+    Bool,
+    /// text (an empty cell: none)
+    Text,
+}
+
+/// The columns of `curve.csv`: per wheel two contact slots (the second
+/// empty in single-point contact).
+pub fn point_columns() -> Vec<(String, ColumnKind)> {
+    use ColumnKind::{Bool, Float, Int, Text};
+    let mut columns: Vec<(String, ColumnKind)> = [
+        ("speed_m_s", Float),
+        ("radius_m", Float),
+        ("cant_deficiency_rad", Float),
+        ("x_m", Float),
+        ("yaw_rad", Float),
+        ("spin_change_rad_s", Float),
+        ("angle_of_attack_rad", Float),
+        ("roll_rad", Float),
+        ("regime", Text),
+        ("two_point", Bool),
+        ("converged", Bool),
+        ("iterations", Int),
+        ("residual_max", Float),
     ]
     .iter()
-    .map(|s| s.to_string())
+    .map(|(s, k)| (s.to_string(), *k))
     .collect();
     for wheel in ["left", "right"] {
         for slot in 1..=2 {
+            columns.push((format!("{wheel}{slot}_kind"), Text));
             for q in [
-                "kind",
                 "n_n",
                 "fx_n",
                 "fy_n",
@@ -303,69 +318,81 @@ pub fn points_csv(points: &[PointOut]) -> Result<String> {
                 "p_max_pa",
                 "wear_n",
             ] {
-                header.push(format!("{wheel}{slot}_{q}"));
+                columns.push((format!("{wheel}{slot}_{q}"), Float));
             }
         }
         for q in ["l_over_v", "nadal_limit", "wear_n"] {
-            header.push(format!("{wheel}_{q}"));
+            columns.push((format!("{wheel}_{q}"), Float));
         }
     }
-    header.push("reason".into());
-    w.write_record(&header)?;
+    columns.push(("reason".into(), Text));
+    columns
+}
+
+/// One point as the text cells of [`point_columns`]: numbers in their
+/// shortest round-trip form ([`format_number`]), empty where there is no value.
+pub fn point_cells(p: &PointOut) -> Vec<String> {
     let opt = |v: Option<f64>| v.map(format_number).unwrap_or_default();
-    for p in points {
-        let mut row: Vec<String> = vec![
-            format_number(p.speed),
-            p.radius.map(format_number).unwrap_or_else(|| "inf".into()),
-            format_number(p.cant_deficiency),
-            opt(p.x),
-            opt(p.yaw),
-            opt(p.spin_change),
-            opt(p.angle_of_attack),
-            opt(p.roll),
-            p.regime.clone().unwrap_or_default(),
-            p.two_point.to_string(),
-            p.converged.to_string(),
-            p.iterations.map(|n| n.to_string()).unwrap_or_default(),
-            opt(p.residual_max),
-        ];
-        for wheel in [Side::Left, Side::Right] {
-            let cs = wheel_contacts(p, wheel);
-            for slot in 0..2 {
-                match cs.get(slot) {
-                    Some(c) => {
-                        row.push(kind_name(c.kind).into());
-                        for v in [
-                            c.n,
-                            c.fx,
-                            c.fy,
-                            c.mz,
-                            c.delta,
-                            c.r,
-                            c.xi,
-                            c.eta,
-                            c.phi,
-                            c.area,
-                            c.p_max,
-                            c.wear_number,
-                        ] {
-                            row.push(format_number(v));
-                        }
+    let mut row: Vec<String> = vec![
+        format_number(p.speed),
+        p.radius.map(format_number).unwrap_or_else(|| "inf".into()),
+        format_number(p.cant_deficiency),
+        opt(p.x),
+        opt(p.yaw),
+        opt(p.spin_change),
+        opt(p.angle_of_attack),
+        opt(p.roll),
+        p.regime.clone().unwrap_or_default(),
+        p.two_point.to_string(),
+        p.converged.to_string(),
+        p.iterations.map(|n| n.to_string()).unwrap_or_default(),
+        opt(p.residual_max),
+    ];
+    for wheel in [Side::Left, Side::Right] {
+        let cs = wheel_contacts(p, wheel);
+        for slot in 0..2 {
+            match cs.get(slot) {
+                Some(c) => {
+                    row.push(kind_name(c.kind).into());
+                    for v in [
+                        c.n,
+                        c.fx,
+                        c.fy,
+                        c.mz,
+                        c.delta,
+                        c.r,
+                        c.xi,
+                        c.eta,
+                        c.phi,
+                        c.area,
+                        c.p_max,
+                        c.wear_number,
+                    ] {
+                        row.push(format_number(v));
                     }
-                    None => row.extend(std::iter::repeat_n(String::new(), 13)),
                 }
-            }
-            match p.wheels.iter().find(|w| w.wheel == wheel) {
-                Some(wo) => {
-                    row.push(format_number(wo.l_over_v));
-                    row.push(wo.nadal_limit.map(format_number).unwrap_or_default());
-                    row.push(format_number(wo.wear_number));
-                }
-                None => row.extend(std::iter::repeat_n(String::new(), 3)),
+                None => row.extend(std::iter::repeat_n(String::new(), 13)),
             }
         }
-        row.push(p.reason.clone().unwrap_or_default());
-        w.write_record(&row)?;
+        match p.wheels.iter().find(|w| w.wheel == wheel) {
+            Some(wo) => {
+                row.push(format_number(wo.l_over_v));
+                row.push(wo.nadal_limit.map(format_number).unwrap_or_default());
+                row.push(format_number(wo.wear_number));
+            }
+            None => row.extend(std::iter::repeat_n(String::new(), 3)),
+        }
+    }
+    row.push(p.reason.clone().unwrap_or_default());
+    row
+}
+
+/// `curve.csv`: one row per point ([`point_columns`], [`point_cells`]).
+pub fn points_csv(points: &[PointOut]) -> Result<String> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(point_columns().iter().map(|c| c.0.as_str()))?;
+    for p in points {
+        w.write_record(point_cells(p))?;
     }
     Ok(String::from_utf8(w.into_inner().map_err(|e| anyhow!("{e}"))?)?)
 }

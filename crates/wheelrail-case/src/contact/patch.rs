@@ -3,7 +3,7 @@
 //! the case-file key it comes from.
 
 use super::{ContactCase, GapKind, LoadSpec, Problem, ShiftTarget};
-use crate::commands::geometry;
+use crate::geometry;
 use anyhow::{anyhow, bail, Result};
 use serde::Serialize;
 use wheelrail_contact::exact::tangential::{RigidShift, TangentialSolution};

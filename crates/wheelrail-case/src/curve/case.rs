@@ -3,7 +3,7 @@
 //! geometry sections, into a [`CurveCase`].
 
 use crate::case::CaseFile;
-use crate::commands::geometry::{self, GeometryCase};
+use crate::geometry::{self, GeometryCase};
 use crate::models::{RawExact, RawFastsim, RawModels, RawPolach, RawTableModel, Use};
 use anyhow::{bail, Result};
 use serde::Deserialize;
