@@ -221,6 +221,14 @@ fn json_to_py<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py
     })
 }
 
+/// The study of a command name, or a `ValueError` listing them.
+fn study_of(name: &str) -> PyResult<Study> {
+    Study::from_name(name).ok_or_else(|| {
+        let names: Vec<&str> = Study::ALL.iter().map(Study::name).collect();
+        PyValueError::new_err(format!("unknown study '{name}' (one of {})", names.join(", ")))
+    })
+}
+
 /// Runs `study` on `case` and returns `(result, warnings)`: the result as
 /// the JSON document `wheelrail STUDY CASE --json` prints, as Python
 /// objects, and the study's warnings (the Python half issues them).
@@ -233,11 +241,7 @@ fn run<'py>(
     case: &Bound<'py, PyAny>,
     base_dir: Option<PathBuf>,
 ) -> PyResult<(Bound<'py, PyAny>, Vec<String>)> {
-    let kind = Study::from_name(study).ok_or_else(|| {
-        PyValueError::new_err(format!(
-            "unknown study '{study}' (hertz, geometry, creep, contact, curve, fem)"
-        ))
-    })?;
+    let kind = study_of(study)?;
     let source = source_of(case, base_dir.as_deref())?;
     let outcome = py
         .detach(move || {
@@ -313,7 +317,7 @@ fn error_text(e: &anyhow::Error) -> String {
 /// alone (read, validate, solve; no Python objects), with the GIL released.
 #[pyfunction]
 fn time_study(py: Python<'_>, study: &str, path: PathBuf, repeats: usize) -> PyResult<Vec<f64>> {
-    let kind = Study::from_name(study).ok_or_else(|| PyValueError::new_err(format!("unknown study '{study}'")))?;
+    let kind = study_of(study)?;
     py.detach(move || {
         (0..repeats)
             .map(|_| {
@@ -338,6 +342,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ValidationError", py.get_type::<ValidationError>())?;
     m.add("SolveError", py.get_type::<SolveError>())?;
     m.add("WheelrailWarning", py.get_type::<WheelrailWarning>())?;
+    let names: Vec<&str> = Study::ALL.iter().map(Study::name).collect();
+    m.add("STUDIES", PyTuple::new(py, names)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(is_text, m)?)?;
     m.add_function(wrap_pyfunction!(dict_to_toml, m)?)?;

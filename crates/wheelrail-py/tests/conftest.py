@@ -24,6 +24,7 @@ def command_of(path: Path) -> str:
     """The command of an example, chosen as .ci/run's browser-test loop does."""
     text = path.read_text(encoding="utf-8")
     for section, command in (
+        ("batch", "batch"),
         ("fem", "fem"),
         ("contact", "contact"),
         ("creep", "creep"),

@@ -1,5 +1,7 @@
-"""Every shipped example through the package equals the command-line
-program's ``--json`` of it, to the last bit (issue #16: same code path)."""
+"""Every shipped example of the studies the package runs (all but the
+``fem`` and ``batch`` ones: the case library has no such study) through the
+package equals the command-line program's ``--json`` of it, to the last bit
+(issue #16: same code path)."""
 
 import json
 from pathlib import Path
@@ -9,7 +11,8 @@ import pytest
 import wheelrail
 from conftest import REPO, cli_json, command_of
 
-EXAMPLES = sorted((REPO / "examples").glob("*.toml"))
+ALL_EXAMPLES = sorted((REPO / "examples").glob("*.toml"))
+EXAMPLES = [p for p in ALL_EXAMPLES if command_of(p) in wheelrail.STUDIES]
 
 
 def strict(value) -> str:
@@ -18,19 +21,10 @@ def strict(value) -> str:
     return json.dumps(value, sort_keys=True, allow_nan=False)
 
 
-def without_timings(value):
-    """The FE result without its wall-clock ``time_s`` entries (they are
-    measured, not computed, and differ from run to run)."""
-    if isinstance(value, dict):
-        return {k: without_timings(v) for k, v in value.items() if k != "time_s"}
-    if isinstance(value, list):
-        return [without_timings(v) for v in value]
-    return value
-
-
 def test_every_example_is_here():
-    assert len(EXAMPLES) >= 15
+    assert len(EXAMPLES) >= 12
     assert {command_of(p) for p in EXAMPLES} == set(wheelrail.STUDIES)
+    assert {command_of(p) for p in ALL_EXAMPLES} - set(wheelrail.STUDIES) <= {"fem", "batch"}
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
@@ -39,7 +33,5 @@ def test_example_equals_cli_json(path: Path, tmp_path):
     rel = path.relative_to(REPO)
     expected = cli_json(study, rel, tmp_path)
     got = wheelrail.run(study, rel, columns=False)
-    if study == "fem":
-        expected, got = without_timings(expected), without_timings(got)
     assert got == expected
     assert strict(got) == strict(expected)

@@ -75,7 +75,6 @@ __all__ = [
     "contact",
     "creep",
     "curve",
-    "fem",
     "geometry",
     "hertz",
     "is_toml_text",
@@ -84,8 +83,9 @@ __all__ = [
     "to_toml",
 ]
 
-#: The studies :func:`run` knows, by their command names.
-STUDIES = ("hertz", "geometry", "creep", "contact", "curve", "fem")
+#: The studies :func:`run` knows, by their command names (the case
+#: library's ``Study::ALL``): ``("hertz", "geometry", "creep", "contact", "curve")``.
+STUDIES = tuple(_native.STUDIES)
 
 Case = Union[str, "os.PathLike[str]", Mapping[str, Any]]
 
@@ -100,7 +100,7 @@ def run(
     """Run one study on a case.
 
     ``study`` is a command name (``"hertz"``, ``"geometry"``, ``"creep"``,
-    ``"contact"``, ``"curve"``, ``"fem"``); ``case`` a path, TOML text or a
+    ``"contact"``, ``"curve"``: :data:`STUDIES`); ``case`` a path, TOML text or a
     dict (see the module's docstring); ``base_dir`` the folder relative
     profile paths of a text or dict case are taken from (default: the
     working directory; a file case uses its own folder).
@@ -171,13 +171,6 @@ def curve(case: Case, *, base_dir=None, columns: bool = True) -> Any:
     which wheel contact ``k`` of point ``i`` is on, padded slots are NaN).
     See :func:`run`."""
     return run("curve", case, base_dir=base_dir, columns=columns)
-
-
-def fem(case: Case, *, base_dir=None, columns: bool = True) -> Any:
-    """Static or rolling contact of a finite-element wheel and rail
-    (``wheelrail fem``). Its ``time_s`` entries are wall-clock times and
-    differ from run to run. See :func:`run`."""
-    return run("fem", case, base_dir=base_dir, columns=columns)
 
 
 def profile(spec: Union[str, "os.PathLike[str]"], *, base_dir=None) -> dict:

@@ -29,7 +29,7 @@ class WheelrailWarning(UserWarning):
 
 def run(study: str, case: Case, *, base_dir: Optional[_Path] = None, columns: bool = True) -> Any:
     """Run one study (``"hertz"``, ``"geometry"``, ``"creep"``, ``"contact"``,
-    ``"curve"``, ``"fem"``) on a case; columns of numpy arrays, or with
+    ``"curve"``) on a case; columns of numpy arrays, or with
     ``columns=False`` exactly the JSON document of ``wheelrail STUDY CASE --json``."""
 
 def hertz(case: Case, *, base_dir: Optional[_Path] = None, columns: bool = True) -> dict[str, Any]:
@@ -46,9 +46,6 @@ def contact(case: Case, *, base_dir: Optional[_Path] = None, columns: bool = Tru
 
 def curve(case: Case, *, base_dir: Optional[_Path] = None, columns: bool = True) -> Any:
     """Steady curving, one point or a sweep (``wheelrail curve``); contacts as 2-D columns."""
-
-def fem(case: Case, *, base_dir: Optional[_Path] = None, columns: bool = True) -> Any:
-    """Finite-element wheel and rail (``wheelrail fem``)."""
 
 def profile(spec: _Path, *, base_dir: Optional[_Path] = None) -> dict[str, Any]:
     """A profile's points: ``name``, ``source``, ``kind``, ``s``, ``z`` (float64
