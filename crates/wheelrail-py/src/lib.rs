@@ -233,16 +233,23 @@ fn study_of(name: &str) -> PyResult<Study> {
 /// the JSON document `wheelrail STUDY CASE --json` prints, as Python
 /// objects, and the study's warnings (the Python half issues them).
 /// The GIL is released while the case is read and solved.
+/// `name`, when given, names a text or dict case in messages instead of
+/// `<string>`/`<dict>` (and its folder anchors relative profile paths, as a
+/// file's does): a batch job's `STUDY.toml#k`.
 #[pyfunction]
-#[pyo3(signature = (study, case, base_dir=None))]
+#[pyo3(signature = (study, case, base_dir=None, name=None))]
 fn run<'py>(
     py: Python<'py>,
     study: &str,
     case: &Bound<'py, PyAny>,
     base_dir: Option<PathBuf>,
+    name: Option<PathBuf>,
 ) -> PyResult<(Bound<'py, PyAny>, Vec<String>)> {
     let kind = study_of(study)?;
-    let source = source_of(case, base_dir.as_deref())?;
+    let source = match (source_of(case, base_dir.as_deref())?, name) {
+        (Source::Text(text, _), Some(name)) => Source::Text(text, name),
+        (source, _) => source,
+    };
     let outcome = py
         .detach(move || {
             let case: CaseFile = match source {
@@ -312,6 +319,67 @@ fn error_text(e: &anyhow::Error) -> String {
     text
 }
 
+/// The jobs of a batch study file (`wheelrail batch STUDY.toml`, docs/batch.md),
+/// as the library expands them: a dict of `path`, `study`, `title`,
+/// `columns` and `kinds` (of the rows `wheelrail batch` writes), `wheels`
+/// and `rails` (the labels of the rows), `vary` (the varied keys) and
+/// `jobs`: per job its `index`, `wheel` and `rail` labels, `values` (of
+/// the varied keys, as written), `group` (the jobs sharing a contact
+/// table), `case` (its case as TOML text) and `name` (`STUDY.toml#k`, the
+/// name its messages use; its folder anchors relative paths).
+#[pyfunction]
+fn batch_jobs<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyDict>> {
+    let (batch, jobs) = py
+        .detach(move || {
+            let batch = wheelrail_case::batch::Batch::load(&path)?;
+            let jobs = batch.jobs();
+            anyhow::Ok((batch, jobs))
+        })
+        .map_err(|e| {
+            let unreadable = e
+                .chain()
+                .any(|c| c.downcast_ref::<std::io::Error>().is_some() || c.downcast_ref::<toml::de::Error>().is_some());
+            if unreadable {
+                CaseFileError::new_err(error_text(&e))
+            } else {
+                ValidationError::new_err(error_text(&e))
+            }
+        })?;
+    let d = PyDict::new(py);
+    d.set_item("path", batch.path.display().to_string())?;
+    d.set_item("study", batch.study.name())?;
+    d.set_item("title", batch.title.clone())?;
+    let columns = batch.columns();
+    d.set_item("columns", columns.iter().map(|c| c.0.clone()).collect::<Vec<_>>())?;
+    d.set_item(
+        "kinds",
+        columns
+            .iter()
+            .map(|c| format!("{:?}", c.1).to_lowercase())
+            .collect::<Vec<_>>(),
+    )?;
+    d.set_item(
+        "wheels",
+        batch.wheels.iter().map(|e| e.label.clone()).collect::<Vec<_>>(),
+    )?;
+    d.set_item("rails", batch.rails.iter().map(|e| e.label.clone()).collect::<Vec<_>>())?;
+    d.set_item("vary", batch.vary.iter().map(|v| v.0.clone()).collect::<Vec<_>>())?;
+    let list = PyList::empty(py);
+    for job in &jobs {
+        let j = PyDict::new(py);
+        j.set_item("index", job.index)?;
+        j.set_item("wheel", &batch.wheels[job.wheel].label)?;
+        j.set_item("rail", &batch.rails[job.rail].label)?;
+        j.set_item("values", job.values.clone())?;
+        j.set_item("group", job.group)?;
+        j.set_item("case", &job.case)?;
+        j.set_item("name", batch.job_name(job).display().to_string())?;
+        list.append(j)?;
+    }
+    d.set_item("jobs", list)?;
+    Ok(d)
+}
+
 /// For the overhead benchmark (bench/overhead.py): the wall-clock seconds
 /// of each of `repeats` runs of `study` on the case file `path` in Rust
 /// alone (read, validate, solve; no Python objects), with the GIL released.
@@ -349,5 +417,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(dict_to_toml, m)?)?;
     m.add_function(wrap_pyfunction!(profile_points, m)?)?;
     m.add_function(wrap_pyfunction!(time_study, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_jobs, m)?)?;
     Ok(())
 }

@@ -71,6 +71,7 @@ __all__ = [
     "ValidationError",
     "WheelrailError",
     "WheelrailWarning",
+    "batch_jobs",
     "columns",
     "contact",
     "creep",
@@ -96,6 +97,7 @@ def run(
     *,
     base_dir: Union[str, "os.PathLike[str]", None] = None,
     columns: bool = True,
+    name: Union[str, "os.PathLike[str]", None] = None,
 ) -> Any:
     """Run one study on a case.
 
@@ -103,7 +105,10 @@ def run(
     ``"contact"``, ``"curve"``: :data:`STUDIES`); ``case`` a path, TOML text or a
     dict (see the module's docstring); ``base_dir`` the folder relative
     profile paths of a text or dict case are taken from (default: the
-    working directory; a file case uses its own folder).
+    working directory; a file case uses its own folder); ``name`` names a
+    text or dict case in messages instead of ``<string>``/``<dict>``, and
+    its folder then anchors relative profile paths (a batch job's
+    ``STUDY.toml#k``, :func:`batch_jobs`).
 
     Returns the study's result as columns of numpy arrays (``columns=True``,
     the rules in the module's docstring) or, with ``columns=False``, exactly
@@ -113,7 +118,9 @@ def run(
     """
     if base_dir is not None:
         base_dir = os.fspath(base_dir)
-    result, notes = _native.run(study, case, base_dir)
+    if name is not None:
+        name = os.fspath(name)
+    result, notes = _native.run(study, case, base_dir, name)
     for note in notes:
         warnings.warn(note, WheelrailWarning, stacklevel=_caller_level())
     return to_columns(result) if columns else result
@@ -133,36 +140,36 @@ def _caller_level() -> int:
     return level
 
 
-def hertz(case: Case, *, base_dir=None, columns: bool = True) -> Any:
+def hertz(case: Case, *, base_dir=None, columns: bool = True, name=None) -> Any:
     """Exact Hertz contact of a case's ``[hertz]`` (or ``[patch]``) section:
     semi-axes, pressure, approach, subsurface stresses, Kalker's
     coefficients (``wheelrail hertz``). See :func:`run`."""
-    return run("hertz", case, base_dir=base_dir, columns=columns)
+    return run("hertz", case, base_dir=base_dir, columns=columns, name=name)
 
 
-def geometry(case: Case, *, base_dir=None, columns: bool = True) -> Any:
+def geometry(case: Case, *, base_dir=None, columns: bool = True, name=None) -> Any:
     """Rigid wheelset/track contact table over lateral shifts (``wheelrail
     geometry``): ``rows`` as columns (``rows["y"]``, ``rows["roll"]``, ...,
     each contact side as 2-D columns), jumps, conicity, fit. See
     :func:`run`."""
-    return run("geometry", case, base_dir=base_dir, columns=columns)
+    return run("geometry", case, base_dir=base_dir, columns=columns, name=name)
 
 
-def creep(case: Case, *, base_dir=None, columns: bool = True) -> Any:
+def creep(case: Case, *, base_dir=None, columns: bool = True, name=None) -> Any:
     """Creep forces of one contact patch by the case's models, at one
     creepage or along a sweep (``wheelrail creep``): columns ``model``,
     ``xi``, ``eta``, ``phi``, ``fx``, ``fy``, ``mz``, ``mu_n``. See
     :func:`run`."""
-    return run("creep", case, base_dir=base_dir, columns=columns)
+    return run("creep", case, base_dir=base_dir, columns=columns, name=name)
 
 
-def contact(case: Case, *, base_dir=None, columns: bool = True) -> Any:
+def contact(case: Case, *, base_dir=None, columns: bool = True, name=None) -> Any:
     """One contact problem by Kalker's exact half-space theory (``wheelrail
     contact``): forces, area, pressure, stick/slip counts. See :func:`run`."""
-    return run("contact", case, base_dir=base_dir, columns=columns)
+    return run("contact", case, base_dir=base_dir, columns=columns, name=name)
 
 
-def curve(case: Case, *, base_dir=None, columns: bool = True) -> Any:
+def curve(case: Case, *, base_dir=None, columns: bool = True, name=None) -> Any:
     """Steady curving of a free wheelset at one point or along a sweep
     (``wheelrail curve``): one column per point quantity (``radius``,
     ``x``, ``yaw``, ``converged``, ...), and ``contacts`` and ``wheels`` as
@@ -170,7 +177,7 @@ def curve(case: Case, *, base_dir=None, columns: bool = True) -> Any:
     the command-line program lists them; ``contacts["wheel"][i][k]`` says
     which wheel contact ``k`` of point ``i`` is on, padded slots are NaN).
     See :func:`run`."""
-    return run("curve", case, base_dir=base_dir, columns=columns)
+    return run("curve", case, base_dir=base_dir, columns=columns, name=name)
 
 
 def profile(spec: Union[str, "os.PathLike[str]"], *, base_dir=None) -> dict:
@@ -198,6 +205,25 @@ def profile(spec: Union[str, "os.PathLike[str]"], *, base_dir=None) -> dict:
         "z": np.asarray(d["z"], dtype=np.float64),
         "lines": np.asarray(d["lines"], dtype=np.int64),
     }
+
+
+def batch_jobs(path: Union[str, "os.PathLike[str]"]) -> dict:
+    """The jobs of a batch study file (``wheelrail batch STUDY.toml``,
+    docs/batch.md) as the case library expands them, to run them elsewhere
+    (a Dask cluster: examples/dask_study.py).
+
+    Returns a dict: ``path``, ``study`` (``"curve"``), ``title``,
+    ``columns`` and ``kinds`` (``"int"``, ``"float"``, ``"bool"``,
+    ``"text"``) of the rows ``wheelrail batch`` writes, ``wheels`` and
+    ``rails`` (the profile labels of the rows), ``vary`` (the varied keys)
+    and ``jobs``: a list of dicts with ``index``, ``wheel``, ``rail``,
+    ``values`` (of the varied keys, as written), ``group`` (jobs of one
+    group share a contact table in ``wheelrail batch``), ``case`` (the
+    job's case, TOML text) and ``name`` (``STUDY.toml#k``: pass it as
+    ``run(..., name=job["name"])`` for the batch's messages and relative
+    paths). Raises :class:`CaseFileError` or :class:`ValidationError`.
+    """
+    return _native.batch_jobs(os.fspath(path))
 
 
 def is_toml_text(case: Any) -> bool:
