@@ -53,12 +53,13 @@ def cli_error(args, tmp_path: Path) -> str:
     """The message after ``error: `` of a command that must fail."""
     p = run_cli(args, tmp_path)
     assert p.returncode == 1, (p.returncode, p.stderr)
-    # the message runs from its "error: " line to the end (a TOML error
-    # quotes the line with a caret under the column)
+    # the message runs from the last "error: " line to the end (a TOML
+    # error quotes the line with a caret under the column; a curving case
+    # whose points all fail tells each point's failure on its own line first)
     lines = p.stderr.splitlines()
     starts = [i for i, l in enumerate(lines) if l.startswith("error: ")]
-    assert len(starts) == 1, p.stderr
-    return "\n".join(lines[starts[0] :])[len("error: ") :].rstrip("\n")
+    assert starts, p.stderr
+    return "\n".join(lines[starts[-1] :])[len("error: ") :].rstrip("\n")
 
 
 def cli_json(study: str, path: Path, tmp_path: Path):

@@ -112,3 +112,62 @@ def test_exception_hierarchy():
     assert issubclass(wheelrail.WheelrailError, ValueError)
     assert issubclass(wheelrail.WheelrailWarning, UserWarning)
     assert wheelrail.WheelrailError.__module__ == "wheelrail"
+
+
+def test_a_point_that_fails_is_returned_with_its_reason(tmp_path):
+    """A curving point that does not converge, alone in its case. The
+    command-line program exits 1 (no point converged, nothing written: its
+    exit rule, docs/errors.md "Curving points that fail"); the library, and
+    so the package, returns the point with converged = False, its reason
+    (the program's line about the point) and the warnings."""
+    from conftest import REPO
+
+    data = (REPO / "data" / "profiles").as_posix()
+    text = f"""
+[wheelset]
+profile = "{data}/avg_wheel.whl"
+smoothing = "1 mm"
+flange_back_distance = "1360 mm"
+nominal_radius = "460 mm"
+
+[track]
+profile = "{data}/avg_HR.BAN"
+smoothing = "0.5 mm"
+gauge = "1435 mm"
+rail_inclination = "1:40"
+
+[geometry]
+shift_min = "-8 mm"
+shift_max = "8 mm"
+shift_step = "0.1 mm"
+
+[curving]
+axle_load = "160 kN"
+friction = 0.4
+model = "heuristic"
+speed = "12 m/s"
+radius = "500 m"
+direction = "right"
+cant = "100 mm"
+cant_base = "1500 mm"
+"""
+    path = tmp_path / "no_steady_state.toml"
+    path.write_text(text, encoding="utf-8")
+    expected = cli_error(["curve", path], tmp_path)
+    assert "no operating point converged" in expected
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        (point,) = wheelrail.curve(path, columns=False)
+    assert point["converged"] is False and point["x"] is None
+    assert "outside the contact table" in point["reason"]
+    assert any(point["reason"] in str(w.message) for w in caught if w.category is wheelrail.WheelrailWarning)
+
+
+def test_a_result_that_overflows_is_a_solve_error(tmp_path):
+    path = tmp_path / "huge.toml"
+    path.write_text(hertz_text().replace('normal_load = "3500 lbf"', "normal_load = 1e300"), encoding="utf-8")
+    expected = cli_error(["hertz", path], tmp_path)
+    with pytest.raises(wheelrail.SolveError) as info:
+        wheelrail.hertz(path)
+    assert str(info.value) == expected
+    assert "overflows" in expected
