@@ -13,7 +13,8 @@ For each case, times (best of N after a warm-up run, wall clock):
 * ``cli``: ``wheelrail STUDY PATH --json`` as a process (start, output
   files, JSON printing included), for scale.
 
-The overhead is (python - rust) / rust. Run from the repository's root:
+The methods run interleaved, ``--repeats`` times each, and the best time of
+each is kept. The overhead is (python - rust) / rust. Run from the repository's root:
 
     python crates/wheelrail-py/bench/overhead.py [--repeats 10]
 """
@@ -40,6 +41,12 @@ CASES = [
 ]
 
 
+def timed(f):
+    t = time.perf_counter()
+    f()
+    return time.perf_counter() - t
+
+
 def best(f, repeats):
     f()  # warm-up (page cache, lazily built tables)
     times = []
@@ -52,7 +59,7 @@ def best(f, repeats):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--repeats", type=int, default=10)
+    ap.add_argument("--repeats", type=int, default=30)
     ap.add_argument("--cli", default="target/release/wheelrail")
     args = ap.parse_args()
     n = args.repeats
@@ -62,10 +69,21 @@ def main():
         with open(path, "rb") as f:
             as_dict = tomllib.load(f)
         base = str(Path(path).parent)
-        rust = min(_native.time_study(study, path, 1)[0] for _ in range(n + 1))
-        raw = best(lambda: wheelrail.run(study, path, columns=False), n)
-        col = best(lambda: wheelrail.run(study, path), n)
-        dct = best(lambda: wheelrail.run(study, as_dict, base_dir=base), n)
+        # interleaved, so that a load from elsewhere on the machine hits
+        # every method alike; the best of each
+        runs = {
+            "rust": lambda: _native.time_study(study, path, 1)[0],
+            "raw": lambda: timed(lambda: wheelrail.run(study, path, columns=False)),
+            "col": lambda: timed(lambda: wheelrail.run(study, path)),
+            "dct": lambda: timed(lambda: wheelrail.run(study, as_dict, base_dir=base)),
+        }
+        for f in runs.values():
+            f()  # warm-up
+        times = {k: [] for k in runs}
+        for _ in range(n):
+            for k, f in runs.items():
+                times[k].append(f())
+        rust, raw, col, dct = (min(times[k]) for k in ("rust", "raw", "col", "dct"))
         with tempfile.TemporaryDirectory() as out:
             cli = best(
                 lambda: subprocess.run(
