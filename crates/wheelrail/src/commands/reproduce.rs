@@ -533,7 +533,7 @@ fn later_section(report: &mut Report) {
     report.heading("Not yet reproduced");
     report.list(&[
         "The thesis' own finite-element results of Examples #1 to #3 (Figures 19, 21, 23, 24) and CONWHEEL's Example #2 solution are not available as numbers (only Table 1 is), so those figures compare ours with exact Hertz and the half-space only.".into(),
-        "Finite-element creep forces inside the curving solution (the thesis' §6.1 end state): not yet; the curving sections above use the half-space models.".into(),
+        "Finite-element creep forces inside the curving solution (the thesis' §6.1 end state) come through a table of the FE model over Hertz ellipses (its section above), not from FE bodies of the profiles at each lateral shift.".into(),
         "Steady curving, thesis §5.4, Figures 27–32: the thesis' profile pair (CNA 33-inch wheel on AREA 132-lb rail) is not available, so the curves above (a substitute North American pair) compare in their trends, not their numbers; case 1 runs on R = 762 m (2500 ft), an input changed on purpose, because our pair flanges on the thesis' 349 m (1145 ft).".into(),
     ]);
 }

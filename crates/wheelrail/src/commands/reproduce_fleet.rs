@@ -97,7 +97,8 @@ pub fn section(run: &FleetRun, report: &mut Report, files: &mut Outputs) -> Resu
             .fold(None, |m: Option<f64>, v| Some(m.map_or(v, |m| m.max(v))));
         let failed_job = j.rows.len() == 1 && j.rows[0][radius].is_empty();
         let why = if failed_job {
-            let r = &j.rows[0][reason];
+            // the job's name as the command line would print it for the shipped file
+            let r = j.rows[0][reason].replace(&b.path.display().to_string(), &format!("examples/{NAME}"));
             let cut: String = r.chars().take(160).collect();
             format!("failed: {cut}{}", if r.chars().count() > 160 { "…" } else { "" })
         } else if ok.len() < j.rows.len() {
@@ -110,7 +111,11 @@ pub fn section(run: &FleetRun, report: &mut Report, files: &mut Outputs) -> Resu
         };
         table.push(vec![
             pair.clone(),
-            format!("{} / {}", ok.len(), if failed_job { 0 } else { j.rows.len() }),
+            if failed_job {
+                "none (the job failed)".into()
+            } else {
+                format!("{} of {}", ok.len(), j.rows.len())
+            },
             flange_radius.map_or_else(|| "—".into(), |r| format!("{r:.0}")),
             lv_max.map_or_else(|| "—".into(), |v| format!("{v:.3}")),
             why,
@@ -141,7 +146,7 @@ pub fn section(run: &FleetRun, report: &mut Report, files: &mut Outputs) -> Resu
             file,
             stacked_svg("Fleet study: L/V of the outer wheel", &[panel], 900, 420)?,
         );
-        report.figure(file, "The outer wheel's L/V (lateral over vertical force of its contacts) against the curvature for each profile pair of the fleet study that converged, heuristic creep law; the rise is where the outer wheel's flange touches (the table's \"flange contact from R\").");
+        report.figure(file, "The outer wheel's L/V (lateral over vertical force of its contacts) against the curvature for each profile pair of the fleet study with converged points, heuristic creep law. The table's \"flange contact from R\" is the largest radius at which the outer wheel has a contact classed as flange (contact angle above 45°).");
     }
     let failed = table.iter().filter(|r| r[4].starts_with("failed")).count();
     report.shows(&format!(
