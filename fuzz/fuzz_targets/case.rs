@@ -1,6 +1,6 @@
 //! Case-file loading on any bytes (docs/fuzzing.md): the TOML is parsed
 //! into the raw case and validated by every command's loader, as each
-//! command does before it solves. A loader must return the case or an
+//! command does before it solves, and read as a batch study file. A loader must return the case or an
 //! error, never panic or hang.
 //!
 //! The loaders live in the binary crate (`crates/wheelrail/src`), which has
@@ -13,6 +13,8 @@
 mod args;
 #[path = "../../crates/wheelrail/src/case.rs"]
 mod case;
+#[path = "../../crates/wheelrail/src/columnar.rs"]
+mod columnar;
 #[path = "../../crates/wheelrail/src/commands/mod.rs"]
 mod commands;
 #[path = "../../crates/wheelrail/src/models.rs"]
@@ -39,6 +41,8 @@ const CASE_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/fuzz.t
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
+    // the same bytes as a batch study file (its jobs expanded, the first read)
+    let _ = wheelrail_case::batch::Batch::from_text(text, Path::new(CASE_PATH)).map(|b| b.jobs().len());
     let Ok(file) = case::CaseFile::from_text(text, Path::new(CASE_PATH)) else {
         return;
     };
