@@ -143,12 +143,16 @@ fn progress_bar(points: u64) -> ProgressBar {
         .with_style(ProgressStyle::with_template("{bar:40} {pos}/{len} points, {eta} left").expect("static template"))
 }
 
-/// The points of a job's sweep, for the bar (1 for a single point).
+/// The points of a job's sweep, for the bar (1 for a single point; the
+/// validation's warnings are the job's own, told when it runs).
 fn job_points(batch: &Batch, job: &Job) -> u64 {
-    wheelrail_case::case::CaseFile::from_text(&job.case, &batch.job_name(job))
-        .ok()
-        .and_then(|f| wheelrail_case::curve::load_case(&f).ok())
-        .map_or(1, |c| c.operating_points().len() as u64)
+    wheelrail_case::warn::collect(|| {
+        wheelrail_case::case::CaseFile::from_text(&job.case, &batch.job_name(job))
+            .ok()
+            .and_then(|f| wheelrail_case::curve::load_case(&f).ok())
+            .map_or(1, |c| c.operating_points().len() as u64)
+    })
+    .0
 }
 
 /// `wheelrail batch STUDY.toml [--shard K/N] [--out DIR] [--json]`.
