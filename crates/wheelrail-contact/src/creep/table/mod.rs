@@ -161,7 +161,7 @@ impl CreepTable {
 
     /// The scaling L at ln(a/b) = `ln_ratio` for the ν of index `i_nu`
     /// (module docs, "Interpolation").
-    pub(crate) fn scale_at(&self, i_nu: usize, ln_ratio: f64) -> [f64; 3] {
+    pub fn scale_at(&self, i_nu: usize, ln_ratio: f64) -> [f64; 3] {
         self.scale_of(i_nu, &self.ratio.stencil(ln_ratio))
     }
 
