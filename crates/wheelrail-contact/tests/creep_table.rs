@@ -116,6 +116,18 @@ fn shipped_table_agrees_with_the_exact_theory_off_the_grid() {
     assert!(worst_f <= 0.015 && worst_m <= 0.008, "{worst_f} {worst_m}");
 }
 
+/// ν between the tabulated 0.28 and 0.30 is linear in ν (the module docs):
+/// at 60 random points at ν = 0.29 against a direct exact solve at ν =
+/// 0.29 the error is about that of the tabulated ν (measured: worst |ΔF|
+/// 1.47 % of μN, |ΔMz| 0.51 %, 95 % within 0.51 %), and ν outside [0.28,
+/// 0.30] stays an error (`outside_the_table_is_an_error`).
+#[test]
+fn poisson_between_the_tabulated_values_is_interpolated() {
+    let (worst_f, worst_m, p95) = against_exact(60, 11, |_| 0.29);
+    assert!(p95 <= 0.007, "{p95}");
+    assert!(worst_f <= 0.02 && worst_m <= 0.008, "{worst_f} {worst_m}");
+}
+
 /// The linear limit: at υ = 1e-4 the table gives −C11 υx, −C22 υy, and
 /// the spin coefficients of the 32 × 32 grid: against a direct exact solve
 /// at the same small creepage within 1 % (measured: within 0.5 % at a/b =

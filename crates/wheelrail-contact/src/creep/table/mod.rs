@@ -32,10 +32,19 @@
 //!   so each node's values are read at the coordinates they were computed
 //!   at, and between nodes the interpolated function, h(ln a/b, s, θ, ψ)
 //!   with L(ln a/b), is as smooth as L. (Transforming the creepage once
-//!   instead of once per neighbouring a/b node halved the cost.) ν is not
-//!   interpolated: it must be within [`POISSON_MATCH`] of a tabulated value.
-//! * **Range**: a/b outside the table's range, a ν not tabulated, or a
-//!   non-Hertzian patch are errors ([`CreepError::TableRange`],
+//!   instead of once per neighbouring a/b node halved the cost.)
+//! * **ν**: at a tabulated value (or within [`POISSON_MATCH`] of the first
+//!   or last) that value's slices alone; between two tabulated values
+//!   linear in ν (continuous, not snapped to a node) at the same
+//!   normalised creepage υ, f = (1 − w) f(ν₀) + w f(ν₁), w = (ν − ν₀)/(ν₁ −
+//!   ν₀) (two interpolations, twice the cost). The normalised forces
+//!   depend on ν smoothly, through the creep coefficients (Kalker's Table
+//!   E.3 tabulates them at ν = 0, 0.25, 0.5), so over the 0.02 between the
+//!   shipped table's ν the linear term dominates; the interpolation is
+//!   measured against a direct exact solve at ν = 0.29 in
+//!   `tests/creep_table.rs`.
+//! * **Range**: a/b outside the table's range, a ν outside the tabulated
+//!   ones, or a non-Hertzian patch are errors ([`CreepError::TableRange`],
 //!   [`CreepError::UnsupportedPatch`]), never an extrapolation. Every
 //!   creepage is inside (s ∈ [0, 1] covers all of them).
 //! * **Symmetry**: the mirror (η, φ) → −(η, φ) is built in ([`param`]), so
@@ -149,6 +158,24 @@ impl CreepTable {
             })
     }
 
+    /// The ν interpolation (module docs): the indices of the two tabulated
+    /// ν around `nu` and the weight w of the second, f = (1 − w) f₀ + w f₁
+    /// (one index twice and w = 0 at a tabulated ν, or within
+    /// [`POISSON_MATCH`] of the first or last one outside their span).
+    /// Inside the span w is not snapped, so f is continuous in ν.
+    pub fn poisson_weights(&self, nu: f64) -> Result<(usize, usize, f64), CreepError> {
+        let above = self.poisson.partition_point(|&p| p < nu);
+        if above < self.poisson.len() && self.poisson[above] == nu {
+            return Ok((above, above, 0.0));
+        }
+        if above == 0 || above == self.poisson.len() || !nu.is_finite() {
+            // outside the span: a tabulated ν within the match, else an error
+            return self.poisson_index(nu).map(|i| (i, i, 0.0));
+        }
+        let (p0, p1) = (self.poisson[above - 1], self.poisson[above]);
+        Ok((above - 1, above, (nu - p0) / (p1 - p0)))
+    }
+
     /// The range of a/b the table covers.
     pub fn ratio_range(&self) -> (f64, f64) {
         (self.ratio.min().exp(), self.ratio.max().exp())
@@ -199,9 +226,21 @@ impl CreepTable {
     }
 
     /// The normalised forces (fx, fy, mz) at ν, ln(a/b) = `ln_ratio` and the
-    /// normalised creepage `u` (T1), before the |f| ≤ 1 limit.
+    /// normalised creepage `u` (T1), before the |f| ≤ 1 limit; between two
+    /// tabulated ν linear in ν (module docs).
     pub fn normalised(&self, nu: f64, ln_ratio: f64, u: Normalised) -> Result<[f64; 3], CreepError> {
-        let i_nu = self.poisson_index(nu)?;
+        let (i0, i1, w) = self.poisson_weights(nu)?;
+        let f0 = self.normalised_at(i0, ln_ratio, u)?;
+        if i1 == i0 {
+            return Ok(f0);
+        }
+        let f1 = self.normalised_at(i1, ln_ratio, u)?;
+        Ok([0, 1, 2].map(|k| (1.0 - w) * f0[k] + w * f1[k]))
+    }
+
+    /// [`CreepTable::normalised`] on the slices of the tabulated ν of index
+    /// `i_nu`.
+    fn normalised_at(&self, i_nu: usize, ln_ratio: f64, u: Normalised) -> Result<[f64; 3], CreepError> {
         let (lo, hi) = (self.ratio.min(), self.ratio.max());
         let slack = 1e-12 * (hi - lo);
         if !(ln_ratio >= lo - slack && ln_ratio <= hi + slack) {
