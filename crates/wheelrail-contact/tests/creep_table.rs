@@ -128,6 +128,35 @@ fn poisson_between_the_tabulated_values_is_interpolated() {
     assert!(worst_f <= 0.02 && worst_m <= 0.008, "{worst_f} {worst_m}");
 }
 
+/// The ν weights: a tabulated ν alone, linear between 0.28 and 0.30
+/// (w = (ν − 0.28)/0.02), the last within 5e-4 beyond the span, an error
+/// further out; and f is continuous in ν at a node.
+#[test]
+fn poisson_weights_are_linear_inside_and_refused_outside() {
+    let t = shipped();
+    assert_eq!(t.poisson_weights(0.28).unwrap(), (0, 0, 0.0));
+    assert_eq!(t.poisson_weights(0.30).unwrap(), (1, 1, 0.0));
+    assert_eq!(t.poisson_weights(0.3004).unwrap(), (1, 1, 0.0));
+    let (i0, i1, w) = t.poisson_weights(0.295).unwrap();
+    assert_eq!((i0, i1), (0, 1));
+    assert!((w - 0.75).abs() < 1e-12, "{w}");
+    for nu in [0.25, 0.2794, 0.3006, 0.31, f64::NAN] {
+        assert!(t.poisson_weights(nu).is_err(), "{nu}");
+    }
+    let u = Normalised {
+        ux: 0.3,
+        uy: -0.2,
+        uf: 0.4,
+    };
+    let (a, b) = (
+        t.normalised(0.28, 0.5, u).unwrap(),
+        t.normalised(0.28 + 1e-9, 0.5, u).unwrap(),
+    );
+    for k in 0..3 {
+        assert!((a[k] - b[k]).abs() < 1e-8, "{a:?} {b:?}");
+    }
+}
+
 /// The linear limit: at υ = 1e-4 the table gives −C11 υx, −C22 υy, and
 /// the spin coefficients of the 32 × 32 grid: against a direct exact solve
 /// at the same small creepage within 1 % (measured: within 0.5 % at a/b =
