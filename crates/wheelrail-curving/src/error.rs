@@ -150,6 +150,29 @@ pub enum CurvingError {
         /// the gap difference of the two points there \[m\]
         gap: f64,
     },
+    /// The rigid contact states fold at a shift where the wheel touches at
+    /// one point on both sides: the roll jumps (the wheelset snaps to a
+    /// state rolled further onto its flange) with no two-point state
+    /// joining the two (docs/curving.md §8, "Folds"). The geometry beyond
+    /// cannot be reached continuously; the table's shift range must stop
+    /// short of it.
+    #[error(
+        "the rigid contact states fold at shift {} m: the {side} wheel touches at one point \
+         on both sides and the roll jumps from {} to {} rad, with no two-point contact joining \
+         the two states (the flange-climb branch of the rigid wheelset ends there); limit the \
+         table's shift range to within ±{} m (shift_min / shift_max in [geometry])",
+        Sig(*.shift), Sig(*.roll_inner), Sig(*.roll_outer), Sig(.shift.abs() * 0.999)
+    )]
+    RigidFold {
+        /// the wheel whose contact jumps
+        side: Side,
+        /// the fold shift \[m\]
+        shift: f64,
+        /// the roll of the state reached from the centre \[rad\]
+        roll_inner: f64,
+        /// the roll of the state beyond \[rad\]
+        roll_outer: f64,
+    },
     /// The table has no contact rows to build the curving geometry from.
     #[error("the contact table has fewer than 2 rows")]
     EmptyTable,

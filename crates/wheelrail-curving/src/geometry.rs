@@ -36,6 +36,41 @@
 //! search's two-point tolerance, 10 µm), true at a jump of the primary
 //! contact between two distinct minima.
 //!
+//! # Folds
+//!
+//! On a flange steeper than about 72° the rigid wheelset's state in which
+//! the flange alone touches turns back toward the centre (`f'(φ)` of the
+//! contact search changes sign: `tan δ · |Z_rel|` of the flange point
+//! outweighs the lever arms), so the two-point state is a *fold*: the
+//! branch marched from the centre ends there, and just beyond it the
+//! search finds a state with another roll (the tread lifted, the flange
+//! contact elsewhere on the flange). Measured: Car7216_0001r.whl on UIC60
+//! at ±5.248505 mm (roll −0.407 → −1.169 mrad, the tread 1.1 mm off),
+//! avg_wheel.whl on UIC60 at ±9.113435 mm (−2.31 → −9.55 mrad),
+//! Car7216_0001r.whl on avg_HR.BAN at ±5.277632 mm (−0.33736 →
+//! −0.33868 mrad). The other wheel's contact moves with the roll jump
+//! (0.36 mm on the wheel for Car7216/UIC60), which the table reports as a
+//! jump of that wheel too; it has one gap minimum on both sides and no
+//! two-point state of its own, and the fold's cut is its branch boundary.
+//! `h` is not continuous across a fold (it jumps by 9e-8 m across the last
+//! representable shift for Car7216/avg_HR.BAN), so when regula falsi does
+//! not reach [`TWO_POINT_GAP`] the bracket is bisected by the roll
+//! instead ([`fold`]): a row continues the inner state if its roll is
+//! nearer the inner end's than the outer end's (a continuous branch's roll
+//! change halves with the bracket, the fold's jump does not), down to the
+//! resolution of `f64` (1e-18 m). The inner end's two lowest minima are
+//! the two-point state; they must agree to the search's lift tolerance
+//! (1e-11 m): measured 4.4e-12, 6.9e-12 and 8.2e-12 m for the three
+//! folds above: the inner branch ends, in the search, where its second
+//! minimum is within the search's own convergence (1e-11 m in lift) of the
+//! first, so 1e-12 m cannot be reached there. The branch on
+//! the outer side starts with the outer state, not with the two-point
+//! state's roll. A fold at which the jumping wheel touches at one point on
+//! both sides (avg_wheel.whl on avg_HR.BAN at ±9.166855 mm: the
+//! flange-only branch itself turns, roll −1.60 → −8.62 mrad) has no
+//! two-point state: [`CurvingError::RigidFold`] names the shift range that
+//! stops short of it.
+//!
 //! Beyond a branch's end samples (only Newton's trial steps go there) the
 //! geometry is extrapolated linearly along the chord of the end segment.
 //!
@@ -423,6 +458,36 @@ struct Cut {
     lower: ContactPoint,
     /// the jumping wheel's point of the branch above
     upper: ContactPoint,
+    /// at a fold ([`fold`]): the rigid state the wheelset snaps to, which
+    /// starts the branch on the outer side of the jump in place of `row`
+    fold: Option<Fold>,
+}
+
+/// The far side of a jump at a fold of the rigid contact states.
+#[derive(Clone, Debug)]
+struct Fold {
+    /// the state just beyond the fold (its own roll; the jumping wheel
+    /// touches at its primary only)
+    outer: ContactRow,
+    /// the outer state is on the branch below the jump shift (the jump is
+    /// at a negative shift)
+    outer_is_below: bool,
+}
+
+impl Cut {
+    /// The end sample at the jump shift of the branch below (`above =
+    /// false`) or above it.
+    fn end_values(&self, above: bool, materials: &MaterialPair) -> [f64; NV] {
+        match &self.fold {
+            Some(f) if f.outer_is_below != above => row_values(&f.outer, materials),
+            _ => values_with(
+                &self.row,
+                self.side,
+                if above { &self.upper } else { &self.lower },
+                materials,
+            ),
+        }
+    }
 }
 
 /// The contact of `row`'s wheel `side` nearest `target` along the wheel, if
@@ -479,8 +544,30 @@ fn locate(
 /// wheel. `h` is continuous in `y` (both minima move smoothly; only which
 /// one is the smaller jumps), so regula falsi (Illinois) finds `y*` to
 /// `|h| ≤ TWO_POINT_GAP`. At `y*` the rigid wheelset touches its rail at
-/// both points with the same roll and height.
+/// both points with the same roll and height. Where that fails (a point
+/// not listed at an end or an iterate, or `h` not reaching
+/// `TWO_POINT_GAP`), the bracket is taken for a fold ([`fold`]).
 fn two_point(solver: &ContactSolver, lo: &ContactRow, hi: &ContactRow, side: Side) -> Result<Cut, CurvingError> {
+    let first = match continuous_two_point(solver, lo, hi, side) {
+        Err(e @ CurvingError::TwoPointNotFound { .. }) => e,
+        other => return other,
+    };
+    match fold(solver, lo, hi, side) {
+        // report the nearer miss of the two
+        Err(CurvingError::TwoPointNotFound { gap, .. }) if matches!(first, CurvingError::TwoPointNotFound { gap: g, .. } if g <= gap) => {
+            Err(first)
+        }
+        other => other,
+    }
+}
+
+/// [`two_point`] where `h` is continuous across the bracket (module docs).
+fn continuous_two_point(
+    solver: &ContactSolver,
+    lo: &ContactRow,
+    hi: &ContactRow,
+    side: Side,
+) -> Result<Cut, CurvingError> {
     let (a0, b0) = (lo.primary(side).clone(), hi.primary(side).clone());
     // h and the two points at a row
     let eval = |row: &ContactRow| -> Option<(f64, ContactPoint, ContactPoint)> {
@@ -510,6 +597,7 @@ fn two_point(solver: &ContactSolver, lo: &ContactRow, hi: &ContactRow, side: Sid
                 row: row.clone(),
                 lower: a,
                 upper: b,
+                fold: None,
             };
             best = Some((h.abs(), cut));
         }
@@ -539,6 +627,81 @@ fn two_point(solver: &ContactSolver, lo: &ContactRow, hi: &ContactRow, side: Sid
     }
 }
 
+/// The two-point state at a fold of the rigid contact states in a bracket
+/// `[lo.y, hi.y]` (module docs, "Folds"): the state of the bracket's end
+/// nearer the centre (the inner state, reached by the table's march
+/// outward) is continued by bisection, each search started from its roll,
+/// until the bracket has collapsed to the resolution of `f64`; the inner
+/// state there is the two-point state (the followed point and the nearest
+/// other gap minimum, which must touch to the search's lift tolerance),
+/// the outer one the state the wheelset snaps to, which starts the outer
+/// branch. [`CurvingError::RigidFold`] when the inner state has no second
+/// minimum.
+fn fold(solver: &ContactSolver, lo: &ContactRow, hi: &ContactRow, side: Side) -> Result<Cut, CurvingError> {
+    let inner_is_hi = hi.y.abs() < lo.y.abs();
+    let (mut inner, mut outer) = if inner_is_hi {
+        (hi.clone(), lo.clone())
+    } else {
+        (lo.clone(), hi.clone())
+    };
+    let a0 = inner.primary(side).clone();
+    for _ in 0..TWO_POINT_ITERATIONS {
+        let y = 0.5 * (inner.y + outer.y);
+        if y == inner.y || y == outer.y {
+            break;
+        }
+        let row = solver.solve_from(y, inner.roll)?;
+        // the inner state continued: its roll changes by at most
+        // |dφ/dy| · (bracket width), which halves with the bracket, while
+        // the roll jumps by a fixed amount at the fold
+        if (row.roll - inner.roll).abs() < (row.roll - outer.roll).abs() {
+            inner = row;
+        } else {
+            outer = row;
+        }
+    }
+    let fail = |gap: f64| CurvingError::TwoPointNotFound {
+        side,
+        shift: inner.y,
+        gap,
+    };
+    // A (the inner branch's point, followed) and the nearest other minimum B
+    let contacts = inner.contacts(side);
+    let Some((ia, a)) = track(&inner, side, &a0) else {
+        return Err(fail(f64::INFINITY));
+    };
+    let Some(b) = contacts
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| *i != ia)
+        .map(|(_, p)| p)
+        .min_by(|p, q| p.gap.total_cmp(&q.gap))
+    else {
+        return Err(CurvingError::RigidFold {
+            side,
+            shift: inner.y,
+            roll_inner: inner.roll,
+            roll_outer: outer.roll,
+        });
+    };
+    let gap = (b.gap - a.gap).abs();
+    if gap > solver.options().lift_tolerance {
+        return Err(fail(gap));
+    }
+    let (a, b) = (a.clone(), b.clone());
+    let (lower, upper) = if inner_is_hi { (b, a) } else { (a, b) };
+    Ok(Cut {
+        side,
+        row: inner,
+        lower,
+        upper,
+        fold: Some(Fold {
+            outer,
+            outer_is_below: inner_is_hi,
+        }),
+    })
+}
+
 /// Every jump located exactly ([`locate`], [`two_point`]): each pair of
 /// neighbouring table rows that holds one of the table's jumps (found by
 /// its `jump_screen`) is searched for all the jumps in it, on that wheel.
@@ -554,11 +717,32 @@ fn cuts(solver: &ContactSolver, table: &ContactTable) -> Result<Vec<Cut>, Curvin
         }
     }
     let mut out: Vec<Cut> = Vec::new();
+    let mut missed: Vec<(f64, f64, Side, CurvingError)> = Vec::new();
     for (k, side) in brackets {
         let mut tiny = Vec::new();
         locate(solver, rows[k].clone(), rows[k + 1].clone(), side, &mut tiny)?;
         for (lo, hi) in &tiny {
-            out.push(two_point(solver, lo, hi, side)?);
+            match two_point(solver, lo, hi, side) {
+                Ok(cut) => out.push(cut),
+                Err(e @ (CurvingError::TwoPointNotFound { .. } | CurvingError::RigidFold { .. })) => {
+                    missed.push((lo.y, hi.y, side, e))
+                }
+                Err(e) => return Err(e),
+            }
+        }
+    }
+    // A wheel whose contact moves across the bracket of the other wheel's
+    // fold only because the roll jumps there has no two-point state of its
+    // own: the fold's cut is the branch boundary. Any other miss is an
+    // error, reported first for the outer wheel (the one toward which the
+    // wheelset shifts).
+    missed.sort_by_key(|(lo, _, side, _)| side.sign() * lo <= 0.0);
+    for (lo, hi, side, e) in missed {
+        let induced = out.iter().any(|c| {
+            c.side == side.other() && c.fold.is_some() && c.row.y >= lo - LOCATE_WIDTH && c.row.y <= hi + LOCATE_WIDTH
+        });
+        if !induced {
+            return Err(e);
         }
     }
     out.sort_by(|a, b| a.row.y.total_cmp(&b.row.y));
@@ -721,9 +905,8 @@ impl CurvingGeometry {
             let mut values = Vec::new();
             if k > 0 {
                 // the jump's two-point state with the point of the branch above
-                let c = &cuts[k - 1];
                 ys.push(lo);
-                values.push(values_with(&c.row, c.side, &c.upper, materials));
+                values.push(cuts[k - 1].end_values(true, materials));
             }
             for r in rows {
                 let inside_lo = if k == 0 { r.y >= lo } else { r.y > lo + SAMPLE_CLEARANCE };
@@ -738,9 +921,8 @@ impl CurvingGeometry {
                 }
             }
             if k < cuts.len() {
-                let c = &cuts[k];
                 ys.push(hi);
-                values.push(values_with(&c.row, c.side, &c.lower, materials));
+                values.push(cuts[k].end_values(false, materials));
             }
             refine(solver, materials, &mut ys, &mut values, &mut refinement)?;
             branches.push(Branch::new(lo, hi, ys, values));
