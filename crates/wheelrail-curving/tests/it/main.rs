@@ -7,6 +7,7 @@ mod common;
 mod equilibrium_sweep;
 mod flange_contact;
 mod linear_theory_limit;
+mod measured_folds;
 mod mirror;
 mod models_and_errors;
 mod profile_patches;
