@@ -38,9 +38,10 @@
 //!
 //! # Folds
 //!
-//! On a flange steeper than about 72° the rigid wheelset's state in which
+//! On a steep flange (contact at 72.0°–75.4° on the measured pairs below;
+//! S1002/UIC60's 69.6° does not fold) the rigid wheelset's state in which
 //! the flange alone touches turns back toward the centre (`f'(φ)` of the
-//! contact search changes sign: `tan δ · |Z_rel|` of the flange point
+//! contact search changes sign where `tan δ · |Z_rel|` of the flange point
 //! outweighs the lever arms), so the two-point state is a *fold*: the
 //! branch marched from the centre ends there, and just beyond it the
 //! search finds a state with another roll (the tread lifted, the flange
@@ -55,7 +56,7 @@
 //! `h` is not continuous across a fold (it jumps by 9e-8 m across the last
 //! representable shift for Car7216/avg_HR.BAN), so when regula falsi does
 //! not reach [`TWO_POINT_GAP`] the bracket is bisected by the roll
-//! instead ([`fold`]): a row continues the inner state if its roll is
+//! instead (`fold`): a row continues the inner state if its roll is
 //! nearer the inner end's than the outer end's (a continuous branch's roll
 //! change halves with the bracket, the fold's jump does not), down to the
 //! resolution of `f64` (1e-18 m). The inner end's two lowest minima are
