@@ -22,6 +22,7 @@ use pyo3::exceptions::{PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyList, PyString, PyTuple};
 use std::path::{Path, PathBuf};
+use wheelrail_case::error::error_text;
 use wheelrail_case::{CaseError, CaseFile, ErrorKind, Study};
 
 create_exception!(
@@ -300,23 +301,6 @@ fn profile_points<'py>(py: Python<'py>, spec: &str, base_dir: Option<PathBuf>) -
     d.set_item("z", points.z)?;
     d.set_item("lines", points.lines)?;
     Ok(d)
-}
-
-/// An error and its causes, as the command-line program prints them (each
-/// cause once, joined by `: `).
-fn error_text(e: &anyhow::Error) -> String {
-    let mut text = String::new();
-    for cause in e.chain() {
-        let part = cause.to_string();
-        if part.is_empty() || text.contains(&part) {
-            continue;
-        }
-        if !text.is_empty() {
-            text.push_str(": ");
-        }
-        text.push_str(&part);
-    }
-    text
 }
 
 /// The jobs of a batch study file (`wheelrail batch STUDY.toml`, docs/batch.md),
