@@ -149,15 +149,15 @@ pub fn section(run: &FleetRun, report: &mut Report, files: &mut Outputs) -> Resu
         report.figure(file, "The outer wheel's L/V (lateral over vertical force of its contacts) against the curvature for each profile pair of the fleet study with converged points, heuristic creep law. The table's \"flange contact from R\" is the largest radius at which the outer wheel has a contact classed as flange (contact angle above 45°).");
     }
     let failed = table.iter().filter(|r| r[4].starts_with("failed")).count();
+    let converged_points: usize = run
+        .jobs
+        .iter()
+        .map(|j| j.rows.iter().filter(|r| r[converged] == "true").count())
+        .sum();
     report.shows(&format!(
-        "one study file runs a fleet of profile pairs through the same solver with each pair's contact table built once; {} of {} pairs converge over the sweep{}.",
+        "one study file runs a fleet of profile pairs through the same solver, each pair's contact table built once: {} of {} pairs run, {converged_points} of {rows_total} points converge, and the rest are kept in the output with their reason rather than dropped.",
         table.len() - failed,
         table.len(),
-        if failed > 0 {
-            "; the others fail as a whole with the reason in their row, kept in the output rather than dropped"
-        } else {
-            ""
-        }
     ));
     let table_file = crate::columnar::Table {
         columns: &columns,
