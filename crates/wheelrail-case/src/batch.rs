@@ -36,7 +36,7 @@
 
 use crate::case::{plain_words, CaseFile};
 use crate::curve::output::{point_cells, point_columns, ColumnKind};
-use crate::curve::{self, point_out, solve_all, SharedGeometry};
+use crate::curve::{self, SharedGeometry};
 use crate::study::Study;
 use anyhow::{bail, Context, Result};
 use serde::Deserialize;
@@ -229,6 +229,27 @@ impl Batch {
         jobs
     }
 
+    /// The jobs by group, each group's jobs in order, the groups in the
+    /// order of their first job (`--shard` numbers them so).
+    pub fn groups<'a>(&self, jobs: &'a [Job]) -> Vec<Vec<&'a Job>> {
+        let mut groups: BTreeMap<usize, Vec<&Job>> = BTreeMap::new();
+        for job in jobs {
+            groups.entry(job.group).or_default().push(job);
+        }
+        groups.into_values().collect()
+    }
+
+    /// Whether a job failed as a whole: its one row has no operating point
+    /// (no speed), only the inputs and the reason.
+    pub fn job_failed(&self, job: &JobRows) -> bool {
+        let speed = self
+            .columns()
+            .iter()
+            .position(|c| c.0 == "speed_m_s")
+            .expect("a curve column");
+        job.rows.len() == 1 && job.rows[0][speed].is_empty()
+    }
+
     /// The name of a job's case in messages: `STUDY.toml#k`.
     pub fn job_name(&self, job: &Job) -> PathBuf {
         let mut name = self.path.clone().into_os_string();
@@ -287,13 +308,7 @@ impl Batch {
             let prepared = case
                 .prepare_with(geometry)
                 .with_context(|| file.path.display().to_string())?;
-            curve::warn_no_flange_contact(&file, &case, &prepared);
-            let points: Vec<curve::PointOut> = solve_all(&case, &prepared, &mut |_| tick())
-                .iter()
-                .map(|(op, r)| point_out(op, r))
-                .collect();
-            curve::warn_points(&file, &points);
-            Ok(points)
+            Ok(curve::solve_prepared(&file, &case, &prepared, &mut |_| tick()))
         })();
         let inputs = |point: usize| -> Vec<String> {
             let mut v = vec![

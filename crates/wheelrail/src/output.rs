@@ -348,6 +348,22 @@ fn create_missing(dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(missing)
 }
 
+/// FNV-1a (64 bit) of a text: the fingerprint a resumable run's journal
+/// carries, so a journal of another case is recognised.
+pub fn fnv1a(text: &str) -> u64 {
+    text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
+    })
+}
+
+/// The journal of a resumable run writing into `dir`: `<DIR>.journal`
+/// beside it (`table build`, `batch`).
+pub fn journal_path(dir: &Path) -> PathBuf {
+    let mut p = dir.as_os_str().to_os_string();
+    p.push(".journal");
+    PathBuf::from(p)
+}
+
 /// Prints a line on stdout. A closed pipe (`wheelrail … | head`) ends the
 /// program quietly with status 0 instead of a panic.
 pub fn say(text: impl std::fmt::Display) {

@@ -234,11 +234,22 @@ pub fn study(file: &CaseFile, tick: &mut dyn FnMut(usize)) -> Result<Vec<PointOu
 /// on a case already validated.
 pub fn solve_checked(file: &CaseFile, case: &CurveCase, tick: &mut dyn FnMut(usize)) -> Result<Vec<PointOut>> {
     let prepared = case.prepare().with_context(|| file.path.display().to_string())?;
-    warn_no_flange_contact(file, case, &prepared);
-    let points: Vec<PointOut> = solve_all(case, &prepared, tick)
+    Ok(solve_prepared(file, case, &prepared, tick))
+}
+
+/// Every point of a prepared case as its [`PointOut`], with the warnings
+/// of [`study`] (the flange contact before, the failed and cut points after).
+pub fn solve_prepared(
+    file: &CaseFile,
+    case: &CurveCase,
+    prepared: &Prepared,
+    tick: &mut dyn FnMut(usize),
+) -> Vec<PointOut> {
+    warn_no_flange_contact(file, case, prepared);
+    let points: Vec<PointOut> = solve_all(case, prepared, tick)
         .iter()
         .map(|(op, r)| point_out(op, r))
         .collect();
     warn_points(file, &points);
-    Ok(points)
+    points
 }

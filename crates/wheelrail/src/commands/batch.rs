@@ -103,10 +103,7 @@ pub struct Summary {
 }
 
 fn fingerprint(text: &str) -> String {
-    let h = text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
-        (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
-    });
-    format!("{h:016x}")
+    format!("{:016x}", crate::output::fnv1a(text))
 }
 
 /// The header line of a journal.
@@ -162,16 +159,14 @@ pub fn run(path: &Path, shard: Option<Shard>, out: Option<PathBuf>, json: bool) 
     let batch = Batch::from_text(&text, path)?;
     let print = fingerprint(&text);
     let dir = crate::args::CommonArgs { json, out }.out_dir(&path.to_string_lossy());
-    let journal_path = journal_path(&dir);
+    let journal_path = crate::output::journal_path(&dir);
     let header = journal_header(&print, shard);
     let all_jobs = batch.jobs();
     // the groups of this shard, each its jobs in order
-    let mut groups: BTreeMap<usize, Vec<&Job>> = BTreeMap::new();
-    for job in &all_jobs {
-        groups.entry(job.group).or_default().push(job);
-    }
-    let groups: Vec<Vec<&Job>> = groups
+    let groups: Vec<Vec<&Job>> = batch
+        .groups(&all_jobs)
         .into_iter()
+        .enumerate()
         .filter(|(g, _)| shard.is_none_or(|s| g % s.n == s.k - 1))
         .map(|(_, jobs)| jobs)
         .collect();
@@ -238,7 +233,8 @@ pub fn run(path: &Path, shard: Option<Shard>, out: Option<PathBuf>, json: bool) 
     let here: BTreeSet<usize> = groups.iter().flatten().map(|j| j.index).collect();
     let jobs: Vec<&JobRows> = done.values().filter(|j| here.contains(&j.job)).collect();
     let summary = summarise(&batch, &print, shard, &jobs);
-    let files = outputs(&batch.columns(), &jobs, &summary)?;
+    let rows: Vec<Vec<String>> = jobs.iter().flat_map(|j| j.rows.iter().cloned()).collect();
+    let files = outputs(&batch.columns(), &rows, &summary)?;
     let written = files.write(&dir)?;
     let _ = std::fs::remove_file(&journal_path);
     let elapsed = started.elapsed().as_secs_f64();
@@ -247,17 +243,10 @@ pub fn run(path: &Path, shard: Option<Shard>, out: Option<PathBuf>, json: bool) 
     Ok(())
 }
 
-/// `<DIR>.journal` beside the output folder.
-fn journal_path(dir: &Path) -> PathBuf {
-    let mut p = dir.as_os_str().to_os_string();
-    p.push(".journal");
-    PathBuf::from(p)
-}
-
 fn summarise(batch: &Batch, print: &str, shard: Option<Shard>, jobs: &[&JobRows]) -> Summary {
     let columns = batch.columns();
     let col = |name: &str| columns.iter().position(|c| c.0 == name).expect("a curve column");
-    let (converged, speed) = (col("converged"), col("speed_m_s"));
+    let converged = col("converged");
     let mut summary = Summary {
         title: batch.title.clone(),
         study: batch.study.name().to_string(),
@@ -281,9 +270,7 @@ fn summarise(batch: &Batch, print: &str, shard: Option<Shard>, jobs: &[&JobRows]
         jobs_here: jobs.len(),
     };
     for j in jobs {
-        // a job that failed as a whole is one row without a speed
-        let failed_job = j.rows.len() == 1 && j.rows[0][speed].is_empty();
-        if failed_job {
+        if batch.job_failed(j) {
             summary.jobs_failed += 1;
         } else {
             summary.points_not_converged += j.rows.iter().filter(|r| r[converged] != "true").count();
@@ -297,9 +284,8 @@ fn summarise(batch: &Batch, print: &str, shard: Option<Shard>, jobs: &[&JobRows]
 }
 
 /// The three files of a batch output.
-fn outputs(columns: &[(String, ColumnKind)], jobs: &[&JobRows], summary: &Summary) -> Result<Outputs> {
-    let rows: Vec<Vec<String>> = jobs.iter().flat_map(|j| j.rows.iter().cloned()).collect();
-    let table = Table { columns, rows: &rows };
+fn outputs(columns: &[(String, ColumnKind)], rows: &[Vec<String>], summary: &Summary) -> Result<Outputs> {
+    let table = Table { columns, rows };
     crate::output::check_finite("the batch summary", summary)?;
     let mut files = Outputs::default();
     files.add("batch.csv", table.csv()?);
@@ -413,15 +399,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path, json: bool) -> Result<()> {
             summary.jobs
         );
     }
-    let table = Table {
-        columns: &columns,
-        rows: &rows,
-    };
-    let mut files = Outputs::default();
-    files.add("batch.csv", table.csv()?);
-    files.add("batch.parquet", table.parquet()?);
-    files.add("batch.json", serde_json::to_string_pretty(&summary)? + "\n");
-    let written = files.write(out)?;
+    let written = outputs(&columns, &rows, &summary)?.write(out)?;
     if json {
         say(serde_json::to_string_pretty(&summary)?);
     } else {

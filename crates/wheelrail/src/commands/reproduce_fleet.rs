@@ -9,10 +9,9 @@ use crate::plot::{stacked_svg, Panel, Series};
 use crate::report::Report;
 use anyhow::{Context, Result};
 use rayon::prelude::*;
-use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
-use wheelrail_case::batch::{Batch, Job, JobRows};
+use wheelrail_case::batch::{Batch, JobRows};
 
 const STUDY: &str = include_str!("../../../../examples/fleet_study.toml");
 const NAME: &str = "fleet_study.toml";
@@ -33,11 +32,7 @@ pub fn compute() -> Result<FleetRun> {
     let batch = Batch::from_text(STUDY, &path).with_context(|| format!("examples/{NAME}"))?;
     let started = Instant::now();
     let all = batch.jobs();
-    let mut groups: BTreeMap<usize, Vec<&Job>> = BTreeMap::new();
-    for j in &all {
-        groups.entry(j.group).or_default().push(j);
-    }
-    let groups: Vec<Vec<&Job>> = groups.into_values().collect();
+    let groups = batch.groups(&all);
     let mut jobs: Vec<JobRows> = groups.par_iter().flat_map(|g| batch.run_group(g, &|| {})).collect();
     jobs.sort_by_key(|j| j.job);
     Ok(FleetRun {
@@ -95,7 +90,7 @@ pub fn section(run: &FleetRun, report: &mut Report, files: &mut Outputs) -> Resu
             .iter()
             .map(|p| p.1)
             .fold(None, |m: Option<f64>, v| Some(m.map_or(v, |m| m.max(v))));
-        let failed_job = j.rows.len() == 1 && j.rows[0][radius].is_empty();
+        let failed_job = b.job_failed(j);
         let why = if failed_job {
             // the job's name as the command line would print it for the shipped file
             let r = j.rows[0][reason].replace(&b.path.display().to_string(), &format!("examples/{NAME}"));

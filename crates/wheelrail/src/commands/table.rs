@@ -219,10 +219,7 @@ const JOURNAL_MAGIC: &[u8; 8] = b"WRJRNL01";
 fn fingerprint(case: &TableCase) -> u64 {
     // FNV-1a of the model and the options that change the values (not the
     // refinement settings: a point is a point)
-    let text = format!("{} | {:?}", case.describe, case.options.poisson);
-    text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
-        (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
-    })
+    crate::output::fnv1a(&format!("{} | {:?}", case.describe, case.options.poisson))
 }
 
 impl Journal {
@@ -359,7 +356,7 @@ pub fn run_build(path: &Path, out: Option<PathBuf>, json: bool) -> Result<()> {
             .unwrap_or_else(|| "table".into());
         PathBuf::from("out").join(stem)
     });
-    let journal_path = PathBuf::from(format!("{}.journal", dir.display()));
+    let journal_path = crate::output::journal_path(&dir);
     let journal = Journal::open(journal_path.clone(), fingerprint(&case))?;
     let source = case.source.points();
     let resumable = Resumable {
