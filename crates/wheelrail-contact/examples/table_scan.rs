@@ -4,7 +4,11 @@
 //!
 //! `cargo run --release -p wheelrail-contact --example table_scan -- AXIS
 //! NU RATIO S THETA PSI FROM TO STEPS` prints one line per point: the
-//! coordinate, the exact (fx, fy, mz/m_fs) and the table's.
+//! coordinate, the exact (fx, fy, mz/m_fs) and the table's. A tenth
+//! argument `warm` turns the exact model's warm start on. The exact model
+//! runs on 32 × 32 elements (the shipped table's grid) unless
+//! `WHEELRAIL_SCAN_GRID=N` asks for N × N: to tell a feature of the theory
+//! from one of its discretisation.
 
 use wheelrail_contact::creep::table::build::{ModelSource, PointSource, Query};
 use wheelrail_contact::creep::table::param::{spin_scale, Polar};
@@ -20,9 +24,12 @@ fn main() {
     let (nu, ratio, s, theta, psi, from, to) = (v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
     let table = shipped();
     let i_nu = table.poisson_index(nu).expect("a tabulated nu");
+    let n: usize = std::env::var("WHEELRAIL_SCAN_GRID")
+        .map(|g| g.parse().expect("WHEELRAIL_SCAN_GRID: an element count"))
+        .unwrap_or(32);
     let src = ModelSource {
         spec: ModelSpec::Exact(ExactSpec {
-            grid: ExactGrid { nx: 32, ny: 32 },
+            grid: ExactGrid { nx: n, ny: n },
             warm_start: a.get(9).map(|w| w == "warm").unwrap_or(false),
             ..ExactSpec::default()
         }),
