@@ -17,8 +17,8 @@ use crate::models::{RawModels, Use};
 use anyhow::{anyhow, bail, Context, Result};
 use serde::Serialize;
 use wheelrail_contact::creep::{
-    CreepInput, CreepModel, Creepage, EllipticPatch, ExactSpec, Fastsim, ModelKind, ModelSpec, Polach, TractionField,
-    MAX_CREEPAGE, MAX_SPIN_CREEPAGE,
+    CreepForces, CreepInput, CreepModel, Creepage, EllipticPatch, ExactSpec, Fastsim, ModelKind, ModelSpec, Polach,
+    TractionField, MAX_CREEPAGE, MAX_SPIN_CREEPAGE,
 };
 use wheelrail_contact::{CreepMatrix, HertzSolution};
 use wheelrail_core::fmt::Sig;
@@ -115,6 +115,23 @@ pub struct Evaluation {
     pub mz: Option<f64>,
     /// μN \[N\]
     pub mu_n: f64,
+}
+
+impl Evaluation {
+    /// The record of `model`'s forces `f` at creepage `c`; + 0.0 turns an
+    /// exact −0 into 0, so a zero prints without a sign.
+    pub fn new(model: &str, c: Creepage, f: &CreepForces, mu_n: f64) -> Evaluation {
+        Evaluation {
+            model: model.to_string(),
+            xi: c.xi + 0.0,
+            eta: c.eta + 0.0,
+            phi: c.phi + 0.0,
+            fx: f.fx + 0.0,
+            fy: f.fy + 0.0,
+            mz: f.mz.map(|v| v + 0.0),
+            mu_n,
+        }
+    }
 }
 
 /// The models named in a case file, in the order given, with their options.
@@ -577,17 +594,7 @@ impl CreepCase {
                         f.mz.map_or_else(|| "none".to_string(), |v| format!("{} N·m", Sig(v)))
                     );
                 }
-                // + 0.0 turns an exact −0 into 0, so a zero force prints without a sign
-                out.push(Evaluation {
-                    model: m.name().to_string(),
-                    xi: c.xi + 0.0,
-                    eta: c.eta + 0.0,
-                    phi: c.phi + 0.0,
-                    fx: f.fx + 0.0,
-                    fy: f.fy + 0.0,
-                    mz: f.mz.map(|v| v + 0.0),
-                    mu_n,
-                });
+                out.push(Evaluation::new(m.name(), c, &f, mu_n));
                 tick();
             }
         }

@@ -117,12 +117,28 @@ pub fn point_out(op: &Operating, result: &Result<CurvingSolution, CurvingError>)
     let Some((path, v)) = crate::finite::non_finite(&p) else {
         return p;
     };
+    let reason = format!(
+        "the solution has {path} = {}, not a finite number",
+        wheelrail_core::fmt::Sig(v)
+    );
     PointOut {
+        residual_max: p.residual_max.filter(|r| r.is_finite()),
+        iterations: p.iterations,
+        ..failed(p.speed, p.radius, p.cant_deficiency, reason)
+    }
+}
+
+/// A point without a solution: its operating point and why.
+fn failed(speed: f64, radius: Option<f64>, cant_deficiency: f64, reason: String) -> PointOut {
+    PointOut {
+        speed,
+        radius,
+        cant_deficiency,
         x: None,
         yaw: None,
         spin_change: None,
         contacts: Vec::new(),
-        residual_max: p.residual_max.filter(|r| r.is_finite()),
+        residual_max: None,
         converged: false,
         two_point: false,
         regime: None,
@@ -130,12 +146,9 @@ pub fn point_out(op: &Operating, result: &Result<CurvingSolution, CurvingError>)
         angle_of_attack: None,
         roll: None,
         residuals: None,
+        iterations: None,
         wheels: Vec::new(),
-        reason: Some(format!(
-            "the solution has {path} = {}, not a finite number",
-            wheelrail_core::fmt::Sig(v)
-        )),
-        ..p
+        reason: Some(reason),
     }
 }
 
@@ -218,23 +231,10 @@ fn record(op: &Operating, result: &Result<CurvingSolution, CurvingError>) -> Poi
             }
         }
         Err(e) => PointOut {
-            speed: op.speed,
-            radius: finite(op.radius),
-            cant_deficiency,
-            x: None,
-            yaw: None,
-            spin_change: None,
-            contacts: Vec::new(),
             residual_max: match e {
                 CurvingError::NotConverged { worst_residual, .. } => finite(*worst_residual),
                 _ => None,
             },
-            converged: false,
-            two_point: false,
-            regime: None,
-            regime_shift: None,
-            angle_of_attack: None,
-            roll: None,
             residuals: match e {
                 CurvingError::NotConverged { residuals, .. } if residuals.iter().all(|r| r.is_finite()) => {
                     Some(*residuals)
@@ -245,8 +245,7 @@ fn record(op: &Operating, result: &Result<CurvingSolution, CurvingError>) -> Poi
                 CurvingError::NotConverged { iterations, .. } => Some(*iterations),
                 _ => None,
             },
-            wheels: Vec::new(),
-            reason: Some(e.to_string()),
+            ..failed(op.speed, finite(op.radius), cant_deficiency, e.to_string())
         },
     }
 }

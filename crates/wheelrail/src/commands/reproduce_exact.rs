@@ -128,16 +128,7 @@ pub fn compute(f7: &creep::CreepCase) -> Result<ExactResults> {
         let f = exact
             .forces(&CreepInput::ellipse(f7.patch, f7.friction, c))
             .with_context(|| format!("exact theory at ξ = {xi}"))?;
-        figure7.push(creep::Evaluation {
-            model: "exact".into(),
-            xi: c.xi + 0.0,
-            eta: c.eta + 0.0,
-            phi: c.phi + 0.0,
-            fx: f.fx + 0.0,
-            fy: f.fy + 0.0,
-            mz: f.mz.map(|v| v + 0.0),
-            mu_n,
-        });
+        figure7.push(creep::Evaluation::new("exact", c, &f, mu_n));
     }
     let mut convergence = Vec::new();
     for n in FIG7_CONVERGENCE_GRIDS {
