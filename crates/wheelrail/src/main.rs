@@ -6,6 +6,7 @@
 
 mod args;
 mod case;
+mod clock;
 mod columnar;
 mod commands;
 mod models;

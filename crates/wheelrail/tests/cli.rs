@@ -103,7 +103,7 @@ fn outputs_are_written_where_asked() {
 }
 
 /// One `reproduce --json` run shared by the report tests of this binary
-/// (the whole report costs a minute or two): its output folder, JSON and
+/// (the whole report costs over a minute): its output folder, JSON and
 /// index.html. The folder holds a user's file before the run
 /// (`default_output_folder_and_foreign_files_are_left_alone`).
 struct Report {
@@ -201,6 +201,25 @@ fn reproduce_into_a_blocked_folder_changes_nothing() {
         .collect();
     fails_into(&["reproduce".to_string()], &copy, &[], &["index.html", "earlier files"]);
     assert_unchanged(&copy, &before, "reproduce, a folder in the way");
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// `--out` naming a file is refused before the report is computed (the
+/// error names the path) and the file is left as it was.
+#[test]
+fn reproduce_into_a_file_is_refused_and_the_file_kept() {
+    let d = tmp("report-into-a-file");
+    std::fs::create_dir_all(&d).unwrap();
+    let file = d.join("report");
+    std::fs::write(&file, "a user's file").unwrap();
+    fails_into(
+        &["reproduce".to_string()],
+        &file,
+        &[],
+        &["--out", "report", "not a folder"],
+    );
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "a user's file");
+    assert_eq!(entries(&d), vec!["report".to_string()]);
     std::fs::remove_dir_all(&d).unwrap();
 }
 

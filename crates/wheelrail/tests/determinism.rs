@@ -8,7 +8,7 @@
 //! compared as text after removing only the keys that are wall-clock
 //! timings ([`TIMING_KEYS`]); every number else must have the same bits.
 //!
-//! Not here: `reproduce` (about 2 minutes in a release build; it is made of
+//! Not here: `reproduce` (over a minute in a release build; it is made of
 //! the same commands' code paths, each of which is checked here).
 //!
 //! The cases are small (a few seconds each in a debug build): shipped
@@ -20,14 +20,14 @@ use common::{bin, repo, tmp};
 use serde_json::Value;
 use std::path::Path;
 
-/// Keys whose values are wall-clock timings, removed at any depth before
+/// Keys whose values are timings, removed at any depth before
 /// comparing (they measure the machine, not the case):
 /// * `time_s`: `fem`'s phase times (mesh, condensation, assembly, ...), an
 ///   object of seconds;
 /// * `seconds`: `table build`/`table show`'s `provenance.report.seconds`,
 ///   the build's duration;
-/// * `seconds_per_point`: `reproduce`'s curving timings (not run here, kept
-///   for completeness).
+/// * `seconds_per_point`: `reproduce`'s curving timings, the CPU time of
+///   the sweep's thread (not run here, kept for completeness).
 const TIMING_KEYS: [&str; 3] = ["time_s", "seconds", "seconds_per_point"];
 
 fn strip(v: &mut Value, extra: &[&str]) {

@@ -40,9 +40,11 @@ struct ReproduceOut<'a> {
     curving_patches: &'a crate::commands::reproduce_patches::PatchRuns,
     /// the creep table against the exact theory, and curving with it
     creep_table: TableOut<'a>,
-    /// Examples #1 and #2 by finite elements
+    /// Examples #1 and #2 by finite elements (their `time_s` is wall-clock
+    /// time while the report's other parts compute beside them: `wheelrail
+    /// fem` on the example times them alone)
     finite_elements: [crate::commands::fem::FemOut; 2],
-    /// Example #3 by finite elements, per creepage
+    /// Example #3 by finite elements, per creepage (`time_s` as above)
     finite_element_rolling: Vec<crate::commands::fem_rolling::RollingOut>,
 }
 
@@ -74,6 +76,8 @@ struct SweepModelOut<'a> {
 #[derive(Serialize)]
 struct CurveRunOut<'a> {
     model: &'a str,
+    /// the CPU time of the sweep's thread per point (crate::clock; the
+    /// wall clock where the platform has no thread clock)
     seconds_per_point: f64,
     points: &'a [crate::commands::curve::PointOut],
 }
@@ -121,9 +125,11 @@ struct GeometrySummary {
 
 pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     let dir = out.unwrap_or_else(|| PathBuf::from("out/report"));
+    // before a minute of work, not after it (write_report checks again)
+    out_folder_usable(&dir)?;
     let steps = 10;
     let bar = ProgressBar::new(steps)
-        .with_style(ProgressStyle::with_template("{spinner} [{pos}/{len}] {msg}").expect("static template"));
+        .with_style(ProgressStyle::with_template("{spinner} [{pos}/{len}] {wide_msg}").expect("static template"));
 
     bar.set_message("Example #1: exact Hertz");
     let ex1_case = CaseFile::from_text(EX1_CASE, Path::new("examples/thesis_ex1_hertz.toml"))?;
@@ -143,32 +149,41 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     let f7 = f7_case.evaluate().context("Figure 7 analogue")?;
     bar.inc(1);
 
-    bar.set_message("Kalker's exact theory: Figures 19, 21 and 7");
-    let exact = crate::commands::reproduce_exact::compute(&f7_case).context("exact theory")?;
-    bar.inc(1);
-
-    bar.set_message("steady curving on Hertz ellipses and on the profiles' contact patches");
-    let patch_runs =
-        crate::commands::reproduce_patches::compute().context("curving on the profiles' contact patches")?;
-    bar.inc(1);
-
-    bar.set_message("the creep table against the exact theory; curving with it");
-    let table_results =
-        crate::commands::reproduce_table::compute(&f7_case).context("the creep table against the exact theory")?;
-    bar.inc(1);
-
-    bar.set_message("Examples #1, #2 and #3 by finite elements");
-    let fem_results = crate::commands::reproduce_fem::compute().context("Examples #1, #2 and #3 by finite elements")?;
-    bar.inc(1);
-
-    bar.set_message("curving on finite-element creep forces");
-    let fem_curving =
-        crate::commands::reproduce_fem::curving_compute().context("curving on finite-element creep forces")?;
-    bar.inc(1);
-
-    bar.set_message("a fleet study: wheel and rail profiles of data/profiles, radius sweeps");
-    let fleet = crate::commands::reproduce_fleet::compute().context("the fleet study")?;
-    bar.inc(1);
+    // The heavy parts are independent: they run side by side, on 2 cores in
+    // about half the time of one after the other. The curving sweeps the
+    // report times per point count their own thread's CPU time
+    // (crate::clock), so running beside other work does not inflate them;
+    // the fleet study, which runs in parallel and is timed by the wall
+    // clock, runs after them, alone.
+    let parts = Parts::new(&bar);
+    let (exact, patch_runs, table_results, fem_results, fem_curving) = std::thread::scope(|s| {
+        let patches = parts.spawn(s, "curving on the profiles' contact patches", || {
+            crate::commands::reproduce_patches::compute()
+        });
+        let table = parts.spawn(s, "the creep table against the exact theory; curving with it", || {
+            crate::commands::reproduce_table::compute(&f7_case)
+        });
+        let fem = parts.spawn(s, "Examples #1, #2 and #3 by finite elements", || {
+            crate::commands::reproduce_fem::compute()
+        });
+        let fem_curving = parts.spawn(s, "curving on finite-element creep forces", || {
+            crate::commands::reproduce_fem::curving_compute()
+        });
+        let exact = parts.run("Kalker's exact theory: Figures 19, 21 and 7", || {
+            crate::commands::reproduce_exact::compute(&f7_case)
+        });
+        Ok::<_, anyhow::Error>((
+            exact?,
+            joined(patches)?,
+            joined(table)?,
+            joined(fem)?,
+            joined(fem_curving)?,
+        ))
+    })?;
+    let fleet = parts.run(
+        "a fleet study: wheel and rail profiles of data/profiles, radius sweeps",
+        crate::commands::reproduce_fleet::compute,
+    )?;
 
     bar.set_message("writing the report");
     let mut files = Outputs::default();
@@ -235,13 +250,68 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     Ok(())
 }
 
+/// The report's parts being computed, named on the progress bar while they
+/// run; each that ends moves the bar on by one.
+struct Parts<'b> {
+    bar: &'b ProgressBar,
+    running: std::sync::Mutex<Vec<&'static str>>,
+}
+
+impl<'b> Parts<'b> {
+    fn new(bar: &'b ProgressBar) -> Self {
+        Parts {
+            bar,
+            running: std::sync::Mutex::new(Vec::new()),
+        }
+    }
+
+    fn show(&self, change: impl FnOnce(&mut Vec<&'static str>)) {
+        let mut running = self.running.lock().unwrap_or_else(|e| e.into_inner());
+        change(&mut running);
+        self.bar.set_message(running.join("; "));
+    }
+
+    /// Runs `f` on this thread; an error names the part.
+    fn run<T>(&self, name: &'static str, f: impl FnOnce() -> Result<T>) -> Result<T> {
+        self.show(|r| r.push(name));
+        let out = f().context(name);
+        self.show(|r| r.retain(|n| *n != name));
+        self.bar.inc(1);
+        out
+    }
+
+    /// Runs `f` on a thread of its own (with a main thread's stack).
+    fn spawn<'s, 'e, T: Send + 's>(
+        &'s self,
+        scope: &'s std::thread::Scope<'s, 'e>,
+        name: &'static str,
+        f: impl FnOnce() -> Result<T> + Send + 's,
+    ) -> std::thread::ScopedJoinHandle<'s, Result<T>> {
+        std::thread::Builder::new()
+            .name(name.into())
+            .stack_size(8 << 20)
+            .spawn_scoped(scope, move || self.run(name, f))
+            .expect("a thread for a part of the report")
+    }
+}
+
+/// The result of a part run on its own thread; a panic there is resumed here.
+fn joined<T>(h: std::thread::ScopedJoinHandle<'_, Result<T>>) -> Result<T> {
+    h.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+}
+
 /// Writes the report's files into `dir` (created if missing), the whole
 /// set or none; nothing else in `dir` is touched.
 fn write_report(files: &Outputs, dir: &Path) -> Result<Written> {
+    out_folder_usable(dir)?;
+    files.write(dir)
+}
+
+fn out_folder_usable(dir: &Path) -> Result<()> {
     if dir.exists() && !dir.is_dir() {
         anyhow::bail!("--out {}: exists and is not a folder", dir.display());
     }
-    files.write(dir)
+    Ok(())
 }
 
 fn example1_section(o: &hertz::HertzOut, report: &mut Report, files: &mut Outputs) -> Result<Vec<Comparison>> {

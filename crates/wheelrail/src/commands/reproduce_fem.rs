@@ -447,7 +447,7 @@ pub fn curving_section(fc: &FemCurving, tables: &TableResults, report: &mut Repo
                 format!("{:.2}", 100.0 * w[1]),
                 format!("{:.2}", 100.0 * w[2]),
                 format!("{:.2}", 100.0 * w[3]),
-                format!("{:.1} µs", 1e6 * run.seconds),
+                crate::clock::duration(run.seconds),
             ]);
         }
         rows.push(vec![
@@ -458,7 +458,7 @@ pub fn curving_section(fc: &FemCurving, tables: &TableResults, report: &mut Repo
             String::new(),
             String::new(),
             String::new(),
-            format!("{:.3} s", exact.seconds),
+            crate::clock::duration(exact.seconds),
         ]);
     }
     report.table(
@@ -470,7 +470,7 @@ pub fn curving_section(fc: &FemCurving, tables: &TableResults, report: &mut Repo
             "largest |Δθ| [% of the sweep's largest θ]",
             "largest |ΔN| [% of largest N]",
             "largest |ΔFx|, |ΔFy| [% of μ · largest N]",
-            "time per point",
+            &format!("time per point ({})", crate::clock::ThreadClock::KIND),
         ],
         &rows,
     );

@@ -5,6 +5,7 @@
 //! the S1002/UIC60 radius sweep with `table`, `exact` and `heuristic`.
 
 use crate::case::CaseFile;
+use crate::clock::{duration, ThreadClock};
 use crate::commands::creep;
 use crate::commands::curve::{self, PointOut};
 use crate::commands::reproduce_patches::{curve_of, wheel_sum};
@@ -13,7 +14,6 @@ use crate::plot::{stacked_svg, Panel, Series};
 use crate::report::Report;
 use anyhow::{Context, Result};
 use std::path::PathBuf;
-use std::time::Instant;
 use wheelrail_contact::creep::table::build::{validate, ModelSource, Quiet, Validation};
 use wheelrail_contact::creep::table::{param::spin_scale, shipped};
 use wheelrail_contact::creep::{CreepInput, CreepModel, Creepage, ExactSpec, Fastsim, ModelSpec, Polach, Table};
@@ -42,7 +42,16 @@ pub struct Sweep {
 pub struct CurveRun {
     pub model: String,
     pub points: Vec<PointOut>,
+    /// per point, by [`ThreadClock`]
     pub seconds: f64,
+}
+
+/// The section's results but the curving runs ([`checks`]).
+struct Checks {
+    /// the table against the exact theory at random off-grid points
+    pub validation: Validation,
+    pub figure7: Sweep,
+    pub spin: Sweep,
 }
 
 /// Everything the section draws.
@@ -52,6 +61,22 @@ pub struct TableResults {
     pub figure7: Sweep,
     pub spin: Sweep,
     pub curving: Vec<CurveRun>,
+}
+
+impl TableResults {
+    fn new(checks: Checks, curving: Vec<CurveRun>) -> Self {
+        let Checks {
+            validation,
+            figure7,
+            spin,
+        } = checks;
+        TableResults {
+            validation,
+            figure7,
+            spin,
+            curving,
+        }
+    }
 }
 
 fn models() -> Vec<(String, Box<dyn CreepModel>)> {
@@ -96,26 +121,34 @@ pub fn curve_file() -> Result<CaseFile> {
 }
 
 /// One curving sweep of `file` on Hertz ellipses with the model `spec`,
-/// timed per point.
+/// timed per point by the CPU time of this thread ([`ThreadClock`]: the
+/// sweep runs on one thread, and `reproduce` runs other parts beside it).
 pub fn curve_run(file: &CaseFile, case_name: &str, name: &str, spec: ModelSpec) -> Result<CurveRun> {
     let mut case = curve::load_case(file)?;
     case.curving.profile_patches = false;
     case.curving.model = spec;
     let prepared = case.prepare().with_context(|| format!("examples/{case_name}"))?;
-    let t = Instant::now();
+    let t = ThreadClock::start();
     let points: Vec<PointOut> = curve::solve_all(&case, &prepared, &mut |_| {})
         .iter()
         .map(|(op, r)| curve::point_out(op, r))
         .collect();
     Ok(CurveRun {
         model: name.into(),
-        seconds: t.elapsed().as_secs_f64() / points.len().max(1) as f64,
+        seconds: t.seconds() / points.len().max(1) as f64,
         points,
     })
 }
 
-/// Solves the sweeps; `f7` is the Figure 7 creep case (Example #1 contact, μ = 0.65).
+/// Solves the section; `f7` is the Figure 7 creep case (Example #1
+/// contact, μ = 0.65).
 pub fn compute(f7: &creep::CreepCase) -> Result<TableResults> {
+    let checks = checks(f7)?;
+    Ok(TableResults::new(checks, curving()?))
+}
+
+/// The table's check at random points and the two sweeps.
+fn checks(f7: &creep::CreepCase) -> Result<Checks> {
     let (from, to) = f7.sweep.map(|s| (s.from, s.to)).unwrap_or((0.0, 0.01));
     let xs: Vec<f64> = (0..POINTS)
         .map(|k| from + (to - from) * k as f64 / (POINTS - 1) as f64)
@@ -134,6 +167,16 @@ pub fn compute(f7: &creep::CreepCase) -> Result<TableResults> {
         .map(|k| SPIN_MAX * (k as f64 / (POINTS - 1) as f64).powi(2))
         .collect();
     let spin = sweep(f7, phis, |phi| Creepage::new(0.0, 0.0, phi))?;
+    Ok(Checks {
+        validation,
+        figure7,
+        spin,
+    })
+}
+
+/// The S1002/UIC60 radius sweep with `exact`, `table` and `heuristic`,
+/// each timed per point ([`curve_run`]).
+fn curving() -> Result<Vec<CurveRun>> {
     let file = curve_file()?;
     let mut curving = Vec::new();
     for (name, spec) in [
@@ -149,12 +192,7 @@ pub fn compute(f7: &creep::CreepCase) -> Result<TableResults> {
     ] {
         curving.push(curve_run(&file, CURVE_NAME, name, spec)?);
     }
-    Ok(TableResults {
-        validation,
-        figure7,
-        spin,
-        curving,
-    })
+    Ok(curving)
 }
 
 /// Each model's error against the exact theory (the first model, drawn as
@@ -328,8 +366,9 @@ pub fn section(r: &TableResults, report: &mut Report, files: &mut Outputs) -> Re
         &rows,
     );
     // curving
-    report.para(&format!("Steady curving with the table: the free S1002/UIC60 wheelset of the section above (axle load 137.8 kN, μ = 0.3, V = 20 m/s, radius 3000 → 150 m) on Hertz ellipses with the exact theory on 32 × 32 elements, the table built from it, and the thesis' heuristic law. Time per point (this 2-core machine, release build): {}.",
-        r.curving.iter().map(|c| format!("{} {:.3} s", c.model, c.seconds)).collect::<Vec<_>>().join(", ")));
+    report.para(&format!("Steady curving with the table: the free S1002/UIC60 wheelset of the section above (axle load 137.8 kN, μ = 0.3, V = 20 m/s, radius 3000 → 150 m) on Hertz ellipses with the exact theory on 32 × 32 elements, the table built from it, and the thesis' heuristic law. Time per point ({} on this machine, release build): {}.",
+        ThreadClock::KIND,
+        r.curving.iter().map(|c| format!("{} {}", c.model, duration(c.seconds))).collect::<Vec<_>>().join(", ")));
     let label = "curvature 1000/R [1/km]";
     let panel = |title: &str, y: &str, q: &dyn Fn(&PointOut) -> f64| Panel {
         title: title.into(),
