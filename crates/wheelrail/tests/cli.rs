@@ -125,6 +125,18 @@ fn report() -> &'static Report {
             .unwrap();
         let json = json(&o);
         let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+        // .ci/run's browser test loads this report instead of computing it
+        // again: a copy of the report's files (not the user's notes.txt)
+        if let Some(copy) = std::env::var_os("WHEELRAIL_TEST_REPORT_COPY") {
+            let copy = PathBuf::from(copy);
+            std::fs::create_dir_all(&copy).unwrap();
+            for e in std::fs::read_dir(&dir).unwrap() {
+                let e = e.unwrap();
+                if e.file_name() != "notes.txt" {
+                    std::fs::copy(e.path(), copy.join(e.file_name())).unwrap();
+                }
+            }
+        }
         Report { dir, json, html }
     })
 }
