@@ -156,9 +156,9 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
     // the fleet study, which runs in parallel and is timed by the wall
     // clock, runs after them, alone.
     let parts = Parts::new(&bar);
-    let (exact, patch_runs, table_results, fem_results, fem_curving) = std::thread::scope(|s| {
+    let (exact, on_profiles, table_results, fem_results, fem_curving) = std::thread::scope(|s| {
         let patches = parts.spawn(s, "curving on the profiles' contact patches", || {
-            crate::commands::reproduce_patches::compute()
+            crate::commands::reproduce_patches::profiles()
         });
         let table = parts.spawn(s, "the creep table against the exact theory; curving with it", || {
             crate::commands::reproduce_table::compute(&f7_case)
@@ -180,6 +180,13 @@ pub fn run(out: Option<PathBuf>, json: bool) -> Result<()> {
             joined(fem_curving)?,
         ))
     })?;
+    // on Hertz ellipses: the table section's exact run of the same case
+    let exact_hertz = table_results
+        .curving
+        .first()
+        .context("the creep table section's exact curving run")?;
+    let patch_runs = crate::commands::reproduce_patches::compute(on_profiles, exact_hertz)
+        .context("curving on Hertz ellipses, beside the profiles' contact patches")?;
     let fleet = parts.run(
         "a fleet study: wheel and rail profiles of data/profiles, radius sweeps",
         crate::commands::reproduce_fleet::compute,

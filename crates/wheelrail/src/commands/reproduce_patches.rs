@@ -6,17 +6,15 @@
 //! `contact_patch = "hertz"`. The numbers and the reasons for the
 //! differences: docs/curving.md §11.
 
-use crate::case::CaseFile;
 use crate::commands::curve::{self, PointOut};
+use crate::commands::reproduce_table::{self, CurveRun};
 use crate::output::Outputs;
 use crate::plot::{stacked_svg, Panel, Series};
 use crate::report::Report;
 use anyhow::{Context, Result};
-use std::path::PathBuf;
 use wheelrail_geometry::Side;
 
-const CASE: &str = include_str!("../../../../examples/mbench_curving_profiles.toml");
-const NAME: &str = "mbench_curving_profiles.toml";
+const NAME: &str = reproduce_table::CURVE_NAME;
 
 /// The two runs of the comparison (`reproduce --json`: `curving_patches`).
 #[derive(serde::Serialize)]
@@ -27,26 +25,38 @@ pub struct PatchRuns {
     pub profiles: Vec<PointOut>,
 }
 
-/// Solves the example on both patch sources.
-pub fn compute() -> Result<PatchRuns> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .join(NAME);
-    let file = CaseFile::from_text(CASE, &path)?;
-    let profiles_case = curve::load_case(&file)?;
-    let mut hertz_case = curve::load_case(&file)?;
-    hertz_case.curving.profile_patches = false;
-    let run = |case: &curve::CurveCase| -> Result<Vec<PointOut>> {
-        let prepared = case.prepare().with_context(|| format!("examples/{NAME}"))?;
-        Ok(curve::solve_all(case, &prepared, &mut |_| {})
-            .iter()
-            .map(|(op, r)| curve::point_out(op, r))
-            .collect())
+/// The example with its patch source.
+fn case(profile_patches: bool) -> Result<curve::CurveCase> {
+    let mut case = curve::load_case(&reproduce_table::curve_file()?)?;
+    case.curving.profile_patches = profile_patches;
+    Ok(case)
+}
+
+fn run(case: &curve::CurveCase) -> Result<Vec<PointOut>> {
+    let prepared = case.prepare().with_context(|| format!("examples/{NAME}"))?;
+    Ok(curve::solve_all(case, &prepared, &mut |_| {})
+        .iter()
+        .map(|(op, r)| curve::point_out(op, r))
+        .collect())
+}
+
+/// The run on the profiles' contact patches.
+pub fn profiles() -> Result<Vec<PointOut>> {
+    run(&case(true)?)
+}
+
+/// Both runs. The one on Hertz ellipses is `hertz`, a run of the same case
+/// file on Hertz ellipses (the creep-table section's, [`CurveRun`]), when
+/// its model is the case file's (exact, 32 × 32: solved once for both
+/// sections); else it is solved here.
+pub fn compute(profiles: Vec<PointOut>, hertz: &CurveRun) -> Result<PatchRuns> {
+    let hertz_case = case(false)?;
+    let hertz = if hertz_case.curving.model == hertz.spec {
+        hertz.points.clone()
+    } else {
+        run(&hertz_case)?
     };
-    Ok(PatchRuns {
-        hertz: run(&hertz_case)?,
-        profiles: run(&profiles_case)?,
-    })
+    Ok(PatchRuns { hertz, profiles })
 }
 
 /// Sum of a quantity over the contacts of one wheel.

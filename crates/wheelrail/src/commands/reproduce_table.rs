@@ -41,6 +41,8 @@ pub struct Sweep {
 /// One curving run.
 pub struct CurveRun {
     pub model: String,
+    /// the model it ran with
+    pub spec: ModelSpec,
     pub points: Vec<PointOut>,
     /// per point, by [`ThreadClock`]
     pub seconds: f64,
@@ -126,7 +128,7 @@ pub fn curve_file() -> Result<CaseFile> {
 pub fn curve_run(file: &CaseFile, case_name: &str, name: &str, spec: ModelSpec) -> Result<CurveRun> {
     let mut case = curve::load_case(file)?;
     case.curving.profile_patches = false;
-    case.curving.model = spec;
+    case.curving.model = spec.clone();
     let prepared = case.prepare().with_context(|| format!("examples/{case_name}"))?;
     let t = ThreadClock::start();
     let points: Vec<PointOut> = curve::solve_all(&case, &prepared, &mut |_| {})
@@ -135,6 +137,7 @@ pub fn curve_run(file: &CaseFile, case_name: &str, name: &str, spec: ModelSpec) 
         .collect();
     Ok(CurveRun {
         model: name.into(),
+        spec,
         seconds: t.seconds() / points.len().max(1) as f64,
         points,
     })
