@@ -5,7 +5,7 @@
 mod common;
 
 use common::{bin, fails_with, json, repo, run};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Output;
 
 fn tmp(name: &str) -> PathBuf {
@@ -128,17 +128,21 @@ fn report() -> &'static Report {
         // .ci/run's browser test loads this report instead of computing it
         // again: a copy of the report's files (not the user's notes.txt)
         if let Some(copy) = std::env::var_os("WHEELRAIL_TEST_REPORT_COPY") {
-            let copy = PathBuf::from(copy);
-            std::fs::create_dir_all(&copy).unwrap();
-            for e in std::fs::read_dir(&dir).unwrap() {
-                let e = e.unwrap();
-                if e.file_name() != "notes.txt" {
-                    std::fs::copy(e.path(), copy.join(e.file_name())).unwrap();
-                }
-            }
+            copy_files(&dir, &PathBuf::from(copy), &["notes.txt"]);
         }
         Report { dir, json, html }
     })
+}
+
+/// Copies the files of `from` into `to` (created), but those named in `except`.
+fn copy_files(from: &Path, to: &Path, except: &[&str]) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        if !except.iter().any(|n| e.file_name() == *n) {
+            std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
+        }
+    }
 }
 
 #[test]
@@ -199,11 +203,7 @@ fn reproduce_into_a_blocked_folder_changes_nothing() {
     let r = report();
     let d = tmp("report-blocked");
     let copy = d.join("report");
-    std::fs::create_dir_all(&copy).unwrap();
-    for e in std::fs::read_dir(&r.dir).unwrap() {
-        let e = e.unwrap();
-        std::fs::copy(e.path(), copy.join(e.file_name())).unwrap();
-    }
+    copy_files(&r.dir, &copy, &[]);
     let before = mark_previous_set(&copy);
     std::fs::remove_file(copy.join("index.html")).unwrap();
     std::fs::create_dir(copy.join("index.html")).unwrap();

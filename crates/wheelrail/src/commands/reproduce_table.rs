@@ -48,14 +48,6 @@ pub struct CurveRun {
     pub seconds: f64,
 }
 
-/// The section's results but the curving runs ([`checks`]).
-struct Checks {
-    /// the table against the exact theory at random off-grid points
-    pub validation: Validation,
-    pub figure7: Sweep,
-    pub spin: Sweep,
-}
-
 /// Everything the section draws.
 pub struct TableResults {
     /// the table against the exact theory at random off-grid points
@@ -63,22 +55,6 @@ pub struct TableResults {
     pub figure7: Sweep,
     pub spin: Sweep,
     pub curving: Vec<CurveRun>,
-}
-
-impl TableResults {
-    fn new(checks: Checks, curving: Vec<CurveRun>) -> Self {
-        let Checks {
-            validation,
-            figure7,
-            spin,
-        } = checks;
-        TableResults {
-            validation,
-            figure7,
-            spin,
-            curving,
-        }
-    }
 }
 
 fn models() -> Vec<(String, Box<dyn CreepModel>)> {
@@ -143,15 +119,8 @@ pub fn curve_run(file: &CaseFile, case_name: &str, name: &str, spec: ModelSpec) 
     })
 }
 
-/// Solves the section; `f7` is the Figure 7 creep case (Example #1
-/// contact, μ = 0.65).
+/// Solves the sweeps; `f7` is the Figure 7 creep case (Example #1 contact, μ = 0.65).
 pub fn compute(f7: &creep::CreepCase) -> Result<TableResults> {
-    let checks = checks(f7)?;
-    Ok(TableResults::new(checks, curving()?))
-}
-
-/// The table's check at random points and the two sweeps.
-fn checks(f7: &creep::CreepCase) -> Result<Checks> {
     let (from, to) = f7.sweep.map(|s| (s.from, s.to)).unwrap_or((0.0, 0.01));
     let xs: Vec<f64> = (0..POINTS)
         .map(|k| from + (to - from) * k as f64 / (POINTS - 1) as f64)
@@ -170,16 +139,6 @@ fn checks(f7: &creep::CreepCase) -> Result<Checks> {
         .map(|k| SPIN_MAX * (k as f64 / (POINTS - 1) as f64).powi(2))
         .collect();
     let spin = sweep(f7, phis, |phi| Creepage::new(0.0, 0.0, phi))?;
-    Ok(Checks {
-        validation,
-        figure7,
-        spin,
-    })
-}
-
-/// The S1002/UIC60 radius sweep with `exact`, `table` and `heuristic`,
-/// each timed per point ([`curve_run`]).
-fn curving() -> Result<Vec<CurveRun>> {
     let file = curve_file()?;
     let mut curving = Vec::new();
     for (name, spec) in [
@@ -195,7 +154,12 @@ fn curving() -> Result<Vec<CurveRun>> {
     ] {
         curving.push(curve_run(&file, CURVE_NAME, name, spec)?);
     }
-    Ok(curving)
+    Ok(TableResults {
+        validation,
+        figure7,
+        spin,
+        curving,
+    })
 }
 
 /// Each model's error against the exact theory (the first model, drawn as
